@@ -1,0 +1,62 @@
+//! The lab's user interface: one eframe app, the same on the desktop and in
+//! the browser. This is the only module that knows egui and eframe.
+//!
+//! The shell ([`LabApp`]) draws a top bar with one tab per panel, a
+//! dark/light switch and any notes (an unknown URL hash, stored settings that
+//! could not be read). Below it, the selected panel draws its controls on the
+//! left and its content in the middle. On the web the URL hash names the
+//! panel (`#paper`, ...) and follows the tabs.
+//!
+//! # Adding a panel
+//!
+//! A panel is one file and one line:
+//!
+//! 1. Write `src/app/my_panel.rs` with a struct that implements [`Panel`]:
+//!
+//!    ```ignore
+//!    use super::{Nav, Panel};
+//!
+//!    /// Shows ... (Fig. N of the paper).
+//!    #[derive(Default)]
+//!    pub struct ScalingPanel {
+//!        settings: ScalingSettings, // a serde struct with the paper's defaults
+//!    }
+//!
+//!    impl Panel for ScalingPanel {
+//!        fn name(&self) -> &'static str { "Scaling" }     // the tab's label
+//!        fn id(&self) -> &'static str { "scaling" }       // the URL hash: #scaling
+//!        fn controls_ui(&mut self, ui: &mut egui::Ui) { /* sliders, buttons */ }
+//!        fn content_ui(&mut self, ui: &mut egui::Ui, nav: &mut Nav<'_>) { /* plots */ }
+//!        // Optional: `logic` (per-frame work, e.g. a few learner steps within a
+//!        // time budget) and `save_settings` / `load_settings` (persistence).
+//!    }
+//!    ```
+//!
+//! 2. Declare it below (`mod my_panel;`) and add one line to the list in
+//!    [`registry::panels`]: `Box::new(my_panel::ScalingPanel::default()),`.
+//!
+//! The tab, the URL hash, persistence of its settings and the link from the
+//! Paper panel's map (a row whose panel is named "Scaling" stops saying
+//! "(coming)") follow from that. The egui_kittest test in `tests/ui_shell.rs`
+//! then finds the new tab by its label and clicks it, with no change.
+
+mod nav;
+mod notes;
+mod panel;
+mod paper;
+pub mod paper_map;
+mod registry;
+pub mod route;
+mod shell;
+pub mod state;
+mod theme;
+#[cfg(target_arch = "wasm32")]
+mod url_hash;
+#[cfg(target_arch = "wasm32")]
+pub mod web;
+
+pub use nav::{Nav, PanelInfo};
+pub use panel::Panel;
+pub use registry::panels;
+pub use shell::{LabApp, StartUp};
+pub use theme::ThemeChoice;

@@ -1,0 +1,10 @@
+//! The list of panels: the one place a new panel is registered.
+
+use super::paper::PaperPanel;
+use super::Panel;
+
+/// Every panel of the lab, in tab order; the first is the default. To add a
+/// panel, add one line here (see the module docs of [`crate::app`]).
+pub fn panels() -> Vec<Box<dyn Panel>> {
+    vec![Box::new(PaperPanel::default())]
+}
