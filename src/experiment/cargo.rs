@@ -1,0 +1,597 @@
+//! The cargo delivery experiments of Sec. 4.2: Table 3 (learn per trial,
+//! then plan from 3 m away), Fig. 5 (learning time and curves), Fig. 6
+//! (trajectories per policy) and a flight analogue of Table 4 (the planned
+//! inputs or the policy flown on a higher-fidelity plant).
+//!
+//! The core takes no clock: functions that report a time take a `now`
+//! closure (seconds, from any origin) that the caller supplies.
+
+use crate::learn::{LearnOutcome, LearnParams, Learner};
+use crate::policy::{Policy, PolicyError, PolicyKind, PolicyParams};
+use crate::system::cargo::{CargoSystem, INPUT_DIM, STATE_DIM, SWING};
+use crate::system::ControlAffine;
+use crate::task::cargo::{CargoMetrics, CargoTask, CargoTaskParams};
+use crate::task::rollout::{Rollout, RolloutParams, Trajectory};
+use crate::task::{decide, Task};
+use rand::rngs::StdRng;
+use rand::{RngExt, SeedableRng};
+use serde::{Deserialize, Serialize};
+
+/// Where a trial's trajectory starts (the vehicle at rest, load hanging).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum StartRule {
+    /// Always this position (SPEC: (-2, -2, 1), 3 m from the goal).
+    Fixed([f64; 3]),
+    /// A point drawn per trial on the upper half of the sphere of this
+    /// radius about the goal (SPEC: 3 m).
+    UpperHemisphere(f64),
+}
+
+/// Everything a cargo experiment needs; serde, with our defaults.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct CargoExperimentParams {
+    /// The task (model, reward, goal, sampling box).
+    pub task: CargoTaskParams,
+    /// Algorithm 1's settings.
+    pub learn: LearnParams,
+    /// The planner's settings.
+    pub rollout: RolloutParams,
+    /// The policies' settings.
+    pub policy: PolicyParams,
+    /// Where trajectories start.
+    pub start: StartRule,
+    /// Plan with a theta that is not viable (labelled as such) instead of
+    /// counting the trial as failed.
+    pub plan_non_viable: bool,
+}
+
+impl Default for CargoExperimentParams {
+    fn default() -> Self {
+        Self {
+            task: CargoTaskParams::default(),
+            learn: LearnParams::default(),
+            rollout: RolloutParams::default(),
+            policy: PolicyParams::default(),
+            start: StartRule::UpperHemisphere(3.0),
+            plan_non_viable: false,
+        }
+    }
+}
+
+impl CargoExperimentParams {
+    /// Checks every field.
+    pub fn validate(&self) -> Result<(), PolicyError> {
+        self.task.validate()?;
+        self.learn.validate(4)?;
+        self.rollout.validate()?;
+        match &self.start {
+            StartRule::Fixed(p) if p.iter().any(|v| !v.is_finite() || v.abs() > 1e4) => Err(
+                PolicyError("the start position must be finite and within 1e4 m".into()),
+            ),
+            StartRule::UpperHemisphere(r) => {
+                crate::system::cargo::check_positive("start radius", *r, 1e4)
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// The task these parameters define.
+    pub fn task(&self) -> Result<CargoTask, PolicyError> {
+        CargoTask::new(self.task.clone())
+    }
+
+    /// A policy of `kind` with these settings.
+    pub fn policy(&self, kind: PolicyKind) -> Policy {
+        Policy {
+            kind,
+            params: self.policy.clone(),
+        }
+    }
+
+    /// The start state of trial `seed`.
+    pub fn start_state(&self, seed: u64) -> Vec<f64> {
+        let p = match self.start {
+            StartRule::Fixed(p) => p,
+            StartRule::UpperHemisphere(radius) => upper_hemisphere_point(radius, seed),
+        };
+        CargoTask::state_at_rest(p)
+    }
+}
+
+/// A point uniform on the upper half (z >= 0) of the sphere of `radius`,
+/// drawn from its own stream of `seed`.
+pub fn upper_hemisphere_point(radius: f64, seed: u64) -> [f64; 3] {
+    let mut rng = StdRng::seed_from_u64(seed ^ 0x5354_4152_5453_5441);
+    let z: f64 = rng.random::<f64>();
+    let azimuth = std::f64::consts::TAU * rng.random::<f64>();
+    let r_xy = (1.0 - z * z).sqrt();
+    [
+        radius * r_xy * azimuth.cos(),
+        radius * r_xy * azimuth.sin(),
+        radius * z,
+    ]
+}
+
+/// Learns theta with `kind` from `seed` (Algorithm 1 to a stop rule).
+pub fn learn(
+    params: &CargoExperimentParams,
+    kind: PolicyKind,
+    seed: u64,
+) -> Result<LearnOutcome, PolicyError> {
+    let learner = Learner::new(
+        params.task()?,
+        params.policy(kind),
+        params.learn.clone(),
+        seed,
+    )?;
+    Ok(learner.run())
+}
+
+/// Plans one trajectory with `kind` and `theta` from `start`.
+pub fn plan(
+    params: &CargoExperimentParams,
+    kind: PolicyKind,
+    theta: &[f64],
+    start: Vec<f64>,
+    seed: u64,
+) -> Result<Trajectory, PolicyError> {
+    let rollout = Rollout::new(
+        params.task()?,
+        params.policy(kind),
+        theta.to_vec(),
+        start,
+        params.rollout.clone(),
+        seed,
+    )?;
+    Ok(rollout.run())
+}
+
+/// One Table 3 trial: its learning run and, when planned, its trajectory's metrics.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TrialRecord {
+    /// The trial's seed (learning and start).
+    pub seed: u64,
+    /// The start position.
+    pub start_m: [f64; 3],
+    /// The learning outcome (theta, viability, curve).
+    pub learning: LearnOutcome,
+    /// The time learning took, in s.
+    pub learning_time_s: f64,
+    /// The planned trajectory's metrics (`None` when not planned).
+    pub metrics: Option<CargoMetrics>,
+    /// The time planning took, in s.
+    pub comp_time_s: Option<f64>,
+}
+
+/// One Table 3 trial: learn from `seed`, then plan from the trial's start
+/// unless theta is not viable; `now` reads a clock in seconds.
+pub fn trial(
+    params: &CargoExperimentParams,
+    kind: PolicyKind,
+    seed: u64,
+    now: &dyn Fn() -> f64,
+) -> Result<TrialRecord, PolicyError> {
+    let t0 = now();
+    let learning = learn(params, kind, seed)?;
+    let learning_time_s = now() - t0;
+    let start = params.start_state(seed);
+    let start_m = [start[0], start[1], start[2]];
+    let plannable =
+        learning.viable || (params.plan_non_viable && learning.theta.iter().all(|t| t.is_finite()));
+    let (metrics, comp_time_s) = if plannable {
+        let t1 = now();
+        let trajectory = plan(params, kind, &learning.theta, start, seed)?;
+        let comp = now() - t1;
+        (Some(CargoMetrics::of(&trajectory)), Some(comp))
+    } else {
+        (None, None)
+    };
+    Ok(TrialRecord {
+        seed,
+        start_m,
+        learning,
+        learning_time_s,
+        metrics,
+        comp_time_s,
+    })
+}
+
+/// A mean and a standard deviation (population); `NaN`s when empty.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Stat {
+    /// The mean.
+    pub mean: f64,
+    /// The standard deviation.
+    pub sd: f64,
+}
+
+impl Stat {
+    /// The mean and sd of `values`.
+    pub fn of(values: &[f64]) -> Self {
+        if values.is_empty() {
+            return Self {
+                mean: f64::NAN,
+                sd: f64::NAN,
+            };
+        }
+        let n = values.len() as f64;
+        let mean = values.iter().sum::<f64>() / n;
+        let var = values.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>() / n;
+        Self {
+            mean,
+            sd: var.sqrt(),
+        }
+    }
+}
+
+/// One row of Table 3 (statistics over completed trials; times over
+/// planned and all trials).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Table3Row {
+    /// The policy.
+    pub policy: PolicyKind,
+    /// Trials run.
+    pub trials: usize,
+    /// Trials whose trajectory reached the goal set, in %.
+    pub percent_completed: f64,
+    /// Trials whose learned theta was viable, in %.
+    pub viable_percent: f64,
+    /// Time to the goal.
+    pub t_s: Stat,
+    /// Final distance to the goal, in cm.
+    pub p_cm: Stat,
+    /// Final swing, in degrees.
+    pub eta_deg: Stat,
+    /// Largest swing, in degrees.
+    pub max_eta_deg: Stat,
+    /// Planning time per trajectory.
+    pub comp_time_s: Stat,
+    /// Learning time per trial.
+    pub learning_time_s: Stat,
+    /// Mean planning time per 50 Hz decision, in s.
+    pub decision_time_s: f64,
+}
+
+impl Table3Row {
+    /// Summarises a policy's trials.
+    pub fn summarize(policy: PolicyKind, trials: &[TrialRecord]) -> Self {
+        let completed: Vec<&CargoMetrics> = trials
+            .iter()
+            .filter_map(|t| t.metrics.as_ref())
+            .filter(|m| m.completed)
+            .collect();
+        let column = |f: &dyn Fn(&CargoMetrics) -> f64| {
+            Stat::of(&completed.iter().map(|m| f(m)).collect::<Vec<_>>())
+        };
+        let n = trials.len().max(1) as f64;
+        let comp: Vec<f64> = trials.iter().filter_map(|t| t.comp_time_s).collect();
+        let steps: f64 = trials
+            .iter()
+            .filter_map(|t| t.metrics.as_ref())
+            .map(|m| m.t_s / 0.02)
+            .sum();
+        Self {
+            policy,
+            trials: trials.len(),
+            percent_completed: 100.0 * completed.len() as f64 / n,
+            viable_percent: 100.0 * trials.iter().filter(|t| t.learning.viable).count() as f64 / n,
+            t_s: column(&|m| m.t_s),
+            p_cm: column(&|m| 100.0 * m.final_p_m),
+            eta_deg: column(&|m| m.final_eta_rad.to_degrees()),
+            max_eta_deg: column(&|m| m.max_eta_rad.to_degrees()),
+            comp_time_s: Stat::of(&comp),
+            learning_time_s: Stat::of(
+                &trials.iter().map(|t| t.learning_time_s).collect::<Vec<_>>(),
+            ),
+            decision_time_s: if steps > 0.0 {
+                comp.iter().sum::<f64>() / steps
+            } else {
+                f64::NAN
+            },
+        }
+    }
+}
+
+/// Fig. 5 for one policy: learning time, iterations and the mean learning curve.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Fig5Row {
+    /// The policy.
+    pub policy: PolicyKind,
+    /// Trials run.
+    pub trials: usize,
+    /// Learning time per trial (Fig. 5a).
+    pub learning_time_s: Stat,
+    /// Iterations to a stop rule.
+    pub iterations: Stat,
+    /// Trials with a viable theta, in %.
+    pub viable_percent: f64,
+    /// The learning curve (mean `v_s` per iteration) averaged over trials;
+    /// a finished trial holds its last value (Fig. 5b).
+    pub mean_curve: Vec<f64>,
+    /// The mean theta over the trials.
+    pub mean_theta: Vec<f64>,
+}
+
+impl Fig5Row {
+    /// Summarises learning runs with their times.
+    pub fn summarize(policy: PolicyKind, runs: &[(LearnOutcome, f64)]) -> Self {
+        let n = runs.len().max(1) as f64;
+        let longest = runs.iter().map(|(o, _)| o.curve.len()).max().unwrap_or(0);
+        let mean_curve = (0..longest)
+            .map(|i| {
+                runs.iter()
+                    .map(|(o, _)| o.curve.get(i).or(o.curve.last()).copied().unwrap_or(0.0))
+                    .sum::<f64>()
+                    / n
+            })
+            .collect();
+        let d = runs.first().map_or(0, |(o, _)| o.theta.len());
+        let mean_theta = (0..d)
+            .map(|k| runs.iter().map(|(o, _)| o.theta[k]).sum::<f64>() / n)
+            .collect();
+        Self {
+            policy,
+            trials: runs.len(),
+            learning_time_s: Stat::of(&runs.iter().map(|(_, t)| *t).collect::<Vec<_>>()),
+            iterations: Stat::of(
+                &runs
+                    .iter()
+                    .map(|(o, _)| o.iterations as f64)
+                    .collect::<Vec<_>>(),
+            ),
+            viable_percent: 100.0 * runs.iter().filter(|(o, _)| o.viable).count() as f64 / n,
+            mean_curve,
+            mean_theta,
+        }
+    }
+}
+
+/// How the flight analogue flies a plan.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum FlightMode {
+    /// Replay the planned 50 Hz input sequence without feedback.
+    #[default]
+    OpenLoop,
+    /// Run the policy at 50 Hz on the plant's measured state.
+    ClosedLoop,
+}
+
+/// The higher-fidelity plant of the Table 4 analogue (SPEC section 3).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct FlightParams {
+    /// RK4 substeps per second (1 kHz).
+    pub integration_rate_hz: f64,
+    /// The first-order actuator lag's time constant (0.05 s).
+    pub actuator_lag_s: f64,
+    /// The standard deviation of a gust acceleration on the vehicle, drawn
+    /// per 50 Hz step (0 = calm).
+    pub gust_m_s2: f64,
+    /// The load's mass (45 g in the paper's experiments).
+    pub load_mass_kg: f64,
+    /// Open- or closed-loop.
+    pub mode: FlightMode,
+}
+
+impl Default for FlightParams {
+    fn default() -> Self {
+        Self {
+            integration_rate_hz: 1000.0,
+            actuator_lag_s: 0.05,
+            gust_m_s2: 0.0,
+            load_mass_kg: 0.045,
+            mode: FlightMode::OpenLoop,
+        }
+    }
+}
+
+impl FlightParams {
+    /// Checks every field.
+    pub fn validate(&self) -> Result<(), PolicyError> {
+        use crate::system::cargo::check_positive;
+        check_positive("integration_rate_hz", self.integration_rate_hz, 1e6)?;
+        check_positive("actuator_lag_s", self.actuator_lag_s, 10.0)?;
+        check_positive("load_mass_kg", self.load_mass_kg, 1e3)?;
+        if !self.gust_m_s2.is_finite() || !(0.0..=100.0).contains(&self.gust_m_s2) {
+            return Err(PolicyError("gust_m_s2 must be in [0, 100]".into()));
+        }
+        Ok(())
+    }
+}
+
+/// What one flight measured.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FlightRecord {
+    /// The flight's duration, in s.
+    pub t_s: f64,
+    /// The largest `|eta|`, in rad.
+    pub max_eta_rad: f64,
+    /// The energy put into the load's motion relative to the vehicle: the
+    /// integral of the positive part of `dE/dt`, `E` = kinetic + potential, in J.
+    pub energy_j: f64,
+    /// Whether the flight ended in the goal set.
+    pub completed: bool,
+    /// The plant's state at every 50 Hz step.
+    pub states: Vec<Vec<f64>>,
+}
+
+/// Flies from the planned trajectory's start on the higher-fidelity plant:
+/// RK4 at `integration_rate_hz`, the vehicle acceleration following the
+/// command through a first-order lag, optional gusts. Open-loop replays the
+/// plan's inputs; closed-loop runs `kind` with `theta` on the plant state.
+pub fn fly(
+    params: &CargoExperimentParams,
+    flight: &FlightParams,
+    kind: PolicyKind,
+    theta: &[f64],
+    planned: &Trajectory,
+    seed: u64,
+) -> Result<FlightRecord, PolicyError> {
+    flight.validate()?;
+    let task = params.task()?;
+    let system: &CargoSystem = task.system();
+    let policy = params.policy(kind);
+    let dt = system.dt_s();
+    let substeps = ((flight.integration_rate_hz * dt).round() as usize).max(1);
+    let h = dt / substeps as f64;
+    let mut rng = StdRng::seed_from_u64(seed);
+    let mut x = planned
+        .rows
+        .first()
+        .map(|r| r.x.clone())
+        .unwrap_or_else(|| vec![0.0; STATE_DIM]);
+    let mut accel = [0.0; INPUT_DIM];
+    let max_steps = match flight.mode {
+        FlightMode::OpenLoop => planned.rows.len().saturating_sub(1),
+        FlightMode::ClosedLoop => (params.rollout.max_duration_s / dt).round() as usize,
+    };
+    let mass = flight.load_mass_kg;
+    let mut energy = mass * system.relative_swing_energy_j_per_kg(&x);
+    let mut energy_j = 0.0;
+    let mut max_eta_rad = swing_norm(&x);
+    let mut states = vec![x.clone()];
+    let mut steps = 0;
+    while steps < max_steps {
+        if flight.mode == FlightMode::ClosedLoop && task.in_goal(&x) {
+            break;
+        }
+        let command: Vec<f64> = match flight.mode {
+            FlightMode::OpenLoop => planned.rows[steps]
+                .u
+                .clone()
+                .unwrap_or_else(|| vec![0.0; INPUT_DIM]),
+            FlightMode::ClosedLoop => decide(&task, &policy, theta, &x, &mut rng).u,
+        };
+        let gust: [f64; INPUT_DIM] =
+            std::array::from_fn(|_| flight.gust_m_s2 * standard_normal(&mut rng));
+        for _ in 0..substeps {
+            rk4_substep(
+                system,
+                flight.actuator_lag_s,
+                &command,
+                &gust,
+                h,
+                &mut x,
+                &mut accel,
+            );
+            let e = mass * system.relative_swing_energy_j_per_kg(&x);
+            energy_j += (e - energy).max(0.0);
+            energy = e;
+            max_eta_rad = max_eta_rad.max(swing_norm(&x));
+        }
+        if x.iter().any(|v| !v.is_finite()) {
+            break;
+        }
+        states.push(x.clone());
+        steps += 1;
+    }
+    Ok(FlightRecord {
+        t_s: steps as f64 * dt,
+        max_eta_rad,
+        energy_j,
+        completed: task.in_goal(&x),
+        states,
+    })
+}
+
+fn swing_norm(x: &[f64]) -> f64 {
+    x[SWING].iter().map(|v| v * v).sum::<f64>().sqrt()
+}
+
+/// A standard normal draw (Box-Muller).
+fn standard_normal(rng: &mut StdRng) -> f64 {
+    let u1: f64 = 1.0 - rng.random::<f64>();
+    let u2: f64 = rng.random::<f64>();
+    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+}
+
+/// One classical RK4 step of the plant `[x, a]`: `dx/dt` from the load
+/// model under the vehicle acceleration `a + gust`, `da/dt = (command - a) / lag`.
+fn rk4_substep(
+    system: &CargoSystem,
+    lag_s: f64,
+    command: &[f64],
+    gust: &[f64; INPUT_DIM],
+    h: f64,
+    x: &mut [f64],
+    accel: &mut [f64; INPUT_DIM],
+) {
+    const N: usize = STATE_DIM + INPUT_DIM;
+    let deriv = |z: &[f64; N]| -> [f64; N] {
+        let mut out = [0.0; N];
+        let a: [f64; INPUT_DIM] = std::array::from_fn(|k| z[STATE_DIM + k] + gust[k]);
+        system.derivative(&z[..STATE_DIM], &a, &mut out[..STATE_DIM]);
+        for k in 0..INPUT_DIM {
+            out[STATE_DIM + k] = (command[k] - z[STATE_DIM + k]) / lag_s;
+        }
+        out
+    };
+    let mut z = [0.0; N];
+    z[..STATE_DIM].copy_from_slice(x);
+    z[STATE_DIM..].copy_from_slice(accel);
+    let add = |z: &[f64; N], k: &[f64; N], s: f64| -> [f64; N] {
+        std::array::from_fn(|i| z[i] + s * k[i])
+    };
+    let k1 = deriv(&z);
+    let k2 = deriv(&add(&z, &k1, 0.5 * h));
+    let k3 = deriv(&add(&z, &k2, 0.5 * h));
+    let k4 = deriv(&add(&z, &k3, h));
+    for i in 0..N {
+        z[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    }
+    x.copy_from_slice(&z[..STATE_DIM]);
+    accel.copy_from_slice(&z[STATE_DIM..]);
+}
+
+/// The Table 4 analogue for one policy.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Table4Row {
+    /// The policy.
+    pub policy: PolicyKind,
+    /// Whether the learned theta was viable.
+    pub viable: bool,
+    /// The planned trajectory's metrics on the learning model.
+    pub planned: CargoMetrics,
+    /// The largest swing in flight, in degrees.
+    pub max_eta_deg: f64,
+    /// The energy of the load's relative motion, in J.
+    pub energy_j: f64,
+    /// Whether the flight ended in the goal set.
+    pub flight_completed: bool,
+}
+
+/// The Table 4 analogue for `kind`: learn from `seed`, plan from the
+/// experiment's start (trial `seed`), fly the plan.
+pub fn table4_row(
+    params: &CargoExperimentParams,
+    flight: &FlightParams,
+    kind: PolicyKind,
+    seed: u64,
+) -> Result<Table4Row, PolicyError> {
+    let learning = learn(params, kind, seed)?;
+    if matches!(learning.status, crate::learn::LearnStatus::Diverged(_)) {
+        return Err(PolicyError(format!(
+            "{}: learning diverged; nothing to fly",
+            kind.label()
+        )));
+    }
+    let trajectory = plan(
+        params,
+        kind,
+        &learning.theta,
+        params.start_state(seed),
+        seed,
+    )?;
+    let record = fly(params, flight, kind, &learning.theta, &trajectory, seed)?;
+    Ok(Table4Row {
+        policy: kind,
+        viable: learning.viable,
+        planned: CargoMetrics::of(&trajectory),
+        max_eta_deg: record.max_eta_rad.to_degrees(),
+        energy_j: record.energy_j,
+        flight_completed: record.completed,
+    })
+}

@@ -1,0 +1,238 @@
+//! The quadrotor with a suspended load of Sec. 4.2, with the corrected load
+//! model of SPEC section 3.
+//!
+//! State `x = [p (3), v (3), eta = (psi, phi) (2), eta_dot (2)]` in SI units
+//! and radians; input `u` = the vehicle's acceleration in m/s^2. The load
+//! hangs at `r = L [-cos psi sin phi, sin psi, -cos psi cos phi]` from the
+//! vehicle. The swing is the exact pendulum on an accelerating pivot
+//! (`w = u + (0, 0, g)`):
+//!
+//! ```text
+//! psi_dd = -(sin psi sin phi w_x + cos psi w_y + sin psi cos phi w_z) / L - sin psi cos psi phi_d^2
+//! phi_dd = -(-cos phi w_x + sin phi w_z) / (L cos psi) + 2 tan psi psi_d phi_d
+//! ```
+//!
+//! which keeps eq. (16)'s control-affine form. The printed eq. (16) matrix
+//! is not physical (its linearisation about the hanging load is a saddle),
+//! so only its *step rule* is offered, as [`SwingStep::PrintedEq16`].
+
+use super::ControlAffine;
+use crate::policy::{InputBox, PolicyError};
+use serde::{Deserialize, Serialize};
+
+/// Indices of the position `p` in the state.
+pub const POSITION: std::ops::Range<usize> = 0..3;
+/// Indices of the velocity `v` in the state.
+pub const VELOCITY: std::ops::Range<usize> = 3..6;
+/// Indices of the load angles `eta = (psi, phi)` in the state.
+pub const SWING: std::ops::Range<usize> = 6..8;
+/// Indices of the load angular rates `eta_dot` in the state.
+pub const SWING_RATE: std::ops::Range<usize> = 8..10;
+/// The state dimension `d_x`.
+pub const STATE_DIM: usize = 10;
+/// The input dimension `d_u` (the vehicle's acceleration).
+pub const INPUT_DIM: usize = 3;
+/// The state columns, in order, as the CLI's CSV names them.
+pub const STATE_NAMES: [&str; STATE_DIM] = [
+    "x", "y", "z", "vx", "vy", "vz", "psi", "phi", "psi_dot", "phi_dot",
+];
+/// The input columns, in order.
+pub const INPUT_NAMES: [&str; INPUT_DIM] = ["ux", "uy", "uz"];
+
+/// How one 50 Hz step integrates the swing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum SwingStep {
+    /// Semi-implicit (symplectic) Euler: `eta_d' = eta_d + dt eta_dd`,
+    /// `eta' = eta + dt eta_d'`. Keeps a free swing's amplitude.
+    #[default]
+    SemiImplicit,
+    /// Eq. (16)'s printed explicit rule: `eta' = eta + dt eta_d + dt^2/2 eta_dd`.
+    /// It pumps energy into an undamped pendulum (about x2 amplitude in 10 s).
+    PrintedEq16,
+}
+
+/// The cargo model's constants (SPEC section 3).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct CargoParams {
+    /// Cable length `L` (0.62 m in the paper's experiments).
+    pub cable_length_m: f64,
+    /// Gravity `g`.
+    pub gravity_m_s2: f64,
+    /// The step `dt` (planning at 50 Hz: 0.02 s).
+    pub dt_s: f64,
+    /// The input box is `[-bound, bound]^3` (3 m/s^2 in the paper).
+    pub input_bound_m_s2: f64,
+    /// The swing integration rule.
+    pub swing_step: SwingStep,
+}
+
+impl Default for CargoParams {
+    fn default() -> Self {
+        Self {
+            cable_length_m: 0.62,
+            gravity_m_s2: 9.81,
+            dt_s: 0.02,
+            input_bound_m_s2: 3.0,
+            swing_step: SwingStep::SemiImplicit,
+        }
+    }
+}
+
+/// A value must be finite and in `(0, max]`.
+pub(crate) fn check_positive(name: &str, value: f64, max: f64) -> Result<(), PolicyError> {
+    if !value.is_finite() || value <= 0.0 || value > max {
+        return Err(PolicyError(format!(
+            "{name} must be in (0, {max}], got {value}"
+        )));
+    }
+    Ok(())
+}
+
+impl CargoParams {
+    /// Refuses non-finite, non-positive or absurd constants.
+    pub fn validate(&self) -> Result<(), PolicyError> {
+        check_positive("cable_length_m", self.cable_length_m, 100.0)?;
+        check_positive("gravity_m_s2", self.gravity_m_s2, 100.0)?;
+        check_positive("dt_s", self.dt_s, 1.0)?;
+        check_positive("input_bound_m_s2", self.input_bound_m_s2, 1000.0)?;
+        Ok(())
+    }
+}
+
+/// The cargo generative model `D(x, u)` (eq. 1 in the form of eq. 16).
+#[derive(Clone, Debug, PartialEq)]
+pub struct CargoSystem {
+    params: CargoParams,
+    bounds: InputBox,
+}
+
+/// The state-dependent terms of one step: the state and the swing
+/// acceleration's affine form `eta_dd = eta_dd_free + b u`.
+#[derive(Clone, Copy, Debug)]
+pub struct CargoPrepared {
+    x: [f64; STATE_DIM],
+    eta_dd_free: [f64; 2],
+    b: [[f64; INPUT_DIM]; 2],
+}
+
+impl CargoPrepared {
+    /// The swing acceleration `eta_dd` under the vehicle acceleration `a`.
+    pub fn swing_acceleration(&self, a: &[f64]) -> [f64; 2] {
+        let mut eta_dd = self.eta_dd_free;
+        for (row, out) in self.b.iter().zip(eta_dd.iter_mut()) {
+            *out += row[0] * a[0] + row[1] * a[1] + row[2] * a[2];
+        }
+        eta_dd
+    }
+}
+
+impl CargoSystem {
+    /// A model from validated constants.
+    pub fn new(params: CargoParams) -> Result<Self, PolicyError> {
+        params.validate()?;
+        let bounds = InputBox::symmetric(INPUT_DIM, params.input_bound_m_s2)?;
+        Ok(Self { params, bounds })
+    }
+
+    /// The constants.
+    pub fn params(&self) -> &CargoParams {
+        &self.params
+    }
+
+    /// The continuous-time derivative `dx/dt` under the vehicle acceleration
+    /// `a` (the exact pendulum on an accelerating pivot); the flight
+    /// analogue integrates it with RK4.
+    pub fn derivative(&self, x: &[f64], a: &[f64], dx: &mut [f64]) {
+        let prepared = self.prepare(x);
+        let eta_dd = prepared.swing_acceleration(a);
+        dx[POSITION].copy_from_slice(&x[VELOCITY]);
+        dx[VELOCITY].copy_from_slice(&a[..INPUT_DIM]);
+        dx[SWING].copy_from_slice(&x[SWING_RATE]);
+        dx[SWING_RATE].copy_from_slice(&eta_dd);
+    }
+
+    /// The load's position relative to the vehicle, `r(eta)`, in m.
+    pub fn load_offset_m(&self, x: &[f64]) -> [f64; 3] {
+        let l = self.params.cable_length_m;
+        let (psi, phi) = (x[SWING.start], x[SWING.start + 1]);
+        [
+            -l * psi.cos() * phi.sin(),
+            l * psi.sin(),
+            -l * psi.cos() * phi.cos(),
+        ]
+    }
+
+    /// The energy of the load's motion relative to the vehicle per unit
+    /// mass (J/kg): `L^2 (psi_d^2 + cos^2 psi phi_d^2) / 2 + g (r_z + L)`.
+    pub fn relative_swing_energy_j_per_kg(&self, x: &[f64]) -> f64 {
+        let l = self.params.cable_length_m;
+        let (psi, phi) = (x[SWING.start], x[SWING.start + 1]);
+        let (psi_d, phi_d) = (x[SWING_RATE.start], x[SWING_RATE.start + 1]);
+        let kinetic = 0.5 * l * l * (psi_d * psi_d + psi.cos().powi(2) * phi_d * phi_d);
+        let potential = self.params.gravity_m_s2 * l * (1.0 - psi.cos() * phi.cos());
+        kinetic + potential
+    }
+}
+
+impl ControlAffine for CargoSystem {
+    type Prepared = CargoPrepared;
+
+    fn state_dim(&self) -> usize {
+        STATE_DIM
+    }
+
+    fn input_bounds(&self) -> &InputBox {
+        &self.bounds
+    }
+
+    fn dt_s(&self) -> f64 {
+        self.params.dt_s
+    }
+
+    fn prepare(&self, x: &[f64]) -> CargoPrepared {
+        let mut state = [0.0; STATE_DIM];
+        state.copy_from_slice(&x[..STATE_DIM]);
+        let (l, g) = (self.params.cable_length_m, self.params.gravity_m_s2);
+        let (s_psi, c_psi) = state[SWING.start].sin_cos();
+        let (s_phi, c_phi) = state[SWING.start + 1].sin_cos();
+        let (psi_d, phi_d) = (state[SWING_RATE.start], state[SWING_RATE.start + 1]);
+        let l_c_psi = l * c_psi;
+        // psi_dd and phi_dd with w = u + (0, 0, g), split into u-free and u terms.
+        let b = [
+            [-s_psi * s_phi / l, -c_psi / l, -s_psi * c_phi / l],
+            [c_phi / l_c_psi, 0.0, -s_phi / l_c_psi],
+        ];
+        let eta_dd_free = [
+            -s_psi * c_phi * g / l - s_psi * c_psi * phi_d * phi_d,
+            -s_phi * g / l_c_psi + 2.0 * (s_psi / c_psi) * psi_d * phi_d,
+        ];
+        CargoPrepared {
+            x: state,
+            eta_dd_free,
+            b,
+        }
+    }
+
+    fn step_prepared(&self, prepared: &CargoPrepared, u: &[f64], x_next: &mut [f64]) {
+        let dt = self.params.dt_s;
+        let x = &prepared.x;
+        for k in 0..3 {
+            // v' = v + dt u; p' = p + dt v + dt^2/2 u (exact for a constant u).
+            x_next[POSITION.start + k] =
+                x[POSITION.start + k] + dt * x[VELOCITY.start + k] + 0.5 * dt * dt * u[k];
+            x_next[VELOCITY.start + k] = x[VELOCITY.start + k] + dt * u[k];
+        }
+        let eta_dd = prepared.swing_acceleration(u);
+        for k in 0..2 {
+            let (eta, eta_d) = (x[SWING.start + k], x[SWING_RATE.start + k]);
+            let eta_d_next = eta_d + dt * eta_dd[k];
+            x_next[SWING_RATE.start + k] = eta_d_next;
+            x_next[SWING.start + k] = match self.params.swing_step {
+                SwingStep::SemiImplicit => eta + dt * eta_d_next,
+                SwingStep::PrintedEq16 => eta + dt * eta_d + 0.5 * dt * dt * eta_dd[k],
+            };
+        }
+    }
+}

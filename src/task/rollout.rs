@@ -1,0 +1,223 @@
+//! The planner: a closed-loop rollout of a learned controller at the
+//! model's rate (50 Hz for cargo), capped in duration (Sec. 4.2).
+//!
+//! [`Rollout`] is steppable (one decision per [`Rollout::step`]) for a UI
+//! that animates as it plans; [`Rollout::run`] plans the whole trajectory.
+
+use super::{decide, validate_task, Task};
+use crate::policy::{Policy, PolicyError};
+use crate::system::ControlAffine;
+use rand::rngs::StdRng;
+use rand::SeedableRng;
+use serde::{Deserialize, Serialize};
+
+/// The planner's settings.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct RolloutParams {
+    /// The trajectory cap (SPEC: 100 s).
+    pub max_duration_s: f64,
+    /// A state component beyond this magnitude counts as divergence.
+    pub divergence_bound: f64,
+}
+
+impl Default for RolloutParams {
+    fn default() -> Self {
+        Self {
+            max_duration_s: 100.0,
+            divergence_bound: 1e6,
+        }
+    }
+}
+
+impl RolloutParams {
+    /// Refuses a non-positive or huge cap.
+    pub fn validate(&self) -> Result<(), PolicyError> {
+        crate::system::cargo::check_positive("max_duration_s", self.max_duration_s, 1e5)?;
+        crate::system::cargo::check_positive("divergence_bound", self.divergence_bound, 1e300)
+    }
+}
+
+/// One row of a trajectory: the state at `t_s` and the input applied from
+/// it (`None` on the last row).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TrajectoryRow {
+    /// Time since the start.
+    pub t_s: f64,
+    /// The state.
+    pub x: Vec<f64>,
+    /// The input applied from this state.
+    pub u: Option<Vec<f64>>,
+}
+
+/// Why a rollout stopped.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum RolloutEnd {
+    /// The state entered the goal set.
+    Goal,
+    /// The duration cap was reached first.
+    TimeCap,
+    /// The state became non-finite or left the divergence bound.
+    Diverged,
+}
+
+/// A planned trajectory.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Trajectory {
+    /// The rows, one per step, the first at the start state.
+    pub rows: Vec<TrajectoryRow>,
+    /// Why it stopped (`None` while a rollout is still running).
+    pub end: Option<RolloutEnd>,
+    /// Samples of the generative model the decisions took.
+    pub samples: u64,
+}
+
+impl Trajectory {
+    /// Whether the goal set was reached.
+    pub fn completed(&self) -> bool {
+        self.end == Some(RolloutEnd::Goal)
+    }
+
+    /// Whether the rollout diverged.
+    pub fn diverged(&self) -> bool {
+        self.end == Some(RolloutEnd::Diverged)
+    }
+
+    /// The time of the last row.
+    pub fn duration_s(&self) -> f64 {
+        self.rows.last().map_or(0.0, |r| r.t_s)
+    }
+}
+
+/// A closed-loop rollout of `policy` on `Q = theta^T F(D(x, u))`.
+pub struct Rollout<T: Task> {
+    task: T,
+    policy: Policy,
+    theta: Vec<f64>,
+    params: RolloutParams,
+    rng: StdRng,
+    trajectory: Trajectory,
+    steps: u64,
+    max_steps: u64,
+}
+
+impl<T: Task> Rollout<T> {
+    /// A rollout from `start`; `seed` feeds the policies that randomise (HOO).
+    pub fn new(
+        task: T,
+        policy: Policy,
+        theta: Vec<f64>,
+        start: Vec<f64>,
+        params: RolloutParams,
+        seed: u64,
+    ) -> Result<Self, PolicyError> {
+        validate_task(&task, &policy)?;
+        params.validate()?;
+        if theta.len() != task.basis().dim() {
+            return Err(PolicyError(format!(
+                "theta has {} components, the basis {}",
+                theta.len(),
+                task.basis().dim()
+            )));
+        }
+        if theta.iter().any(|t| !t.is_finite()) {
+            return Err(PolicyError("theta has a non-finite component".into()));
+        }
+        if start.len() != task.system().state_dim() || start.iter().any(|v| !v.is_finite()) {
+            return Err(PolicyError(format!(
+                "the start must be {} finite numbers",
+                task.system().state_dim()
+            )));
+        }
+        let dt = task.system().dt_s();
+        let max_steps = (params.max_duration_s / dt).round() as u64;
+        let mut rollout = Self {
+            task,
+            policy,
+            theta,
+            params,
+            rng: StdRng::seed_from_u64(seed),
+            trajectory: Trajectory {
+                rows: vec![TrajectoryRow {
+                    t_s: 0.0,
+                    x: start,
+                    u: None,
+                }],
+                end: None,
+                samples: 0,
+            },
+            steps: 0,
+            max_steps,
+        };
+        rollout.check_end();
+        Ok(rollout)
+    }
+
+    fn check_end(&mut self) {
+        let x = &self
+            .trajectory
+            .rows
+            .last()
+            .expect("a trajectory has a start row")
+            .x;
+        self.trajectory.end = if x
+            .iter()
+            .any(|v| !v.is_finite() || v.abs() > self.params.divergence_bound)
+        {
+            Some(RolloutEnd::Diverged)
+        } else if self.task.in_goal(x) {
+            Some(RolloutEnd::Goal)
+        } else if self.steps >= self.max_steps {
+            Some(RolloutEnd::TimeCap)
+        } else {
+            None
+        };
+    }
+
+    /// Whether the rollout has stopped.
+    pub fn is_finished(&self) -> bool {
+        self.trajectory.end.is_some()
+    }
+
+    /// The trajectory so far.
+    pub fn trajectory(&self) -> &Trajectory {
+        &self.trajectory
+    }
+
+    /// One decision and one transition; returns the new row, or `None` once
+    /// the rollout has stopped.
+    pub fn step(&mut self) -> Option<&TrajectoryRow> {
+        if self.is_finished() {
+            return None;
+        }
+        let rows = &mut self.trajectory.rows;
+        let last = rows.last_mut().expect("a trajectory has a start row");
+        let decision = decide(
+            &self.task,
+            &self.policy,
+            &self.theta,
+            &last.x,
+            &mut self.rng,
+        );
+        let mut x_next = vec![0.0; last.x.len()];
+        self.task.system().step(&last.x, &decision.u, &mut x_next);
+        self.trajectory.samples += decision.samples;
+        last.u = Some(decision.u);
+        self.steps += 1;
+        let t_s = self.steps as f64 * self.task.system().dt_s();
+        rows.push(TrajectoryRow {
+            t_s,
+            x: x_next,
+            u: None,
+        });
+        self.check_end();
+        self.trajectory.rows.last()
+    }
+
+    /// Plans to the end and returns the trajectory.
+    pub fn run(mut self) -> Trajectory {
+        while self.step().is_some() {}
+        self.trajectory
+    }
+}

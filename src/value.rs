@@ -1,0 +1,133 @@
+//! The quadratic basis of eq. (6) and the state-value function of eq. (7).
+//!
+//! A feature is `F_i(x) = ||A_i x||^2`, where `A_i` is a small block of the
+//! constraint matrix `A` (eq. 6 with `a_i` generalised to a block of rows, so
+//! `|p|^2` or `|p_Q - p_G|^2` are one feature each). Then
+//! `V(x) = theta^T F(x) = x^T Lambda x` with `Lambda = sum_i theta_i A_i^T A_i`
+//! (eq. 7), and V is a Lyapunov candidate when every `theta_i < 0`.
+
+use nalgebra::DMatrix;
+use serde::{Deserialize, Serialize};
+
+/// One row of `A_i`: the sparse linear form `sum_k c_k x[index_k]`.
+pub type Row = Vec<(usize, f64)>;
+
+/// One quadratic feature `F_i(x) = ||A_i x||^2` (eq. 6).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Feature {
+    /// A name for a person (`"|p|^2"`).
+    pub name: String,
+    /// The rows of `A_i`.
+    pub rows: Vec<Row>,
+}
+
+impl Feature {
+    /// `||x[range]||^2`: the squared norm of a block of the state.
+    pub fn block(name: &str, range: std::ops::Range<usize>) -> Self {
+        Self {
+            name: name.to_string(),
+            rows: range.map(|k| vec![(k, 1.0)]).collect(),
+        }
+    }
+
+    /// `F_i(x)`.
+    #[inline]
+    pub fn eval(&self, x: &[f64]) -> f64 {
+        self.rows
+            .iter()
+            .map(|row| {
+                let a: f64 = row.iter().map(|&(k, c)| c * x[k]).sum();
+                a * a
+            })
+            .sum()
+    }
+}
+
+/// The basis vector `F = [F_1 ... F_{d_g}]` (eq. 6).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct QuadraticBasis {
+    features: Vec<Feature>,
+    state_dim: usize,
+}
+
+impl QuadraticBasis {
+    /// A basis over states of dimension `state_dim`. Panics on an index
+    /// outside the state: a basis is built by code, not read from input.
+    pub fn new(features: Vec<Feature>, state_dim: usize) -> Self {
+        assert!(!features.is_empty(), "a basis needs at least one feature");
+        for f in &features {
+            assert!(
+                f.rows.iter().flatten().all(|&(k, _)| k < state_dim),
+                "feature {} indexes outside the state",
+                f.name
+            );
+        }
+        Self {
+            features,
+            state_dim,
+        }
+    }
+
+    /// `d_g`, the number of features (and of theta components).
+    pub fn dim(&self) -> usize {
+        self.features.len()
+    }
+
+    /// The features.
+    pub fn features(&self) -> &[Feature] {
+        &self.features
+    }
+
+    /// The feature names, in theta's order.
+    pub fn names(&self) -> Vec<&str> {
+        self.features.iter().map(|f| f.name.as_str()).collect()
+    }
+
+    /// Writes `F(x)` into `out` (length `d_g`).
+    #[inline]
+    pub fn eval_into(&self, x: &[f64], out: &mut [f64]) {
+        for (f, o) in self.features.iter().zip(out.iter_mut()) {
+            *o = f.eval(x);
+        }
+    }
+
+    /// `F(x)`.
+    pub fn eval(&self, x: &[f64]) -> Vec<f64> {
+        let mut out = vec![0.0; self.dim()];
+        self.eval_into(x, &mut out);
+        out
+    }
+
+    /// Eq. (7): `V(x) = theta^T F(x)`.
+    #[inline]
+    pub fn value(&self, theta: &[f64], x: &[f64]) -> f64 {
+        self.features
+            .iter()
+            .zip(theta)
+            .map(|(f, t)| t * f.eval(x))
+            .sum()
+    }
+
+    /// Eq. (7): `Lambda = A^T Theta A = sum_i theta_i A_i^T A_i`, so that
+    /// `V(x) = x^T Lambda x`.
+    pub fn lambda(&self, theta: &[f64]) -> DMatrix<f64> {
+        let n = self.state_dim;
+        let mut lambda = DMatrix::zeros(n, n);
+        for (f, &t) in self.features.iter().zip(theta) {
+            for row in &f.rows {
+                for &(i, ci) in row {
+                    for &(j, cj) in row {
+                        lambda[(i, j)] += t * ci * cj;
+                    }
+                }
+            }
+        }
+        lambda
+    }
+}
+
+/// Theorem 3.2 and Sec. 3.4: a learned theta gives a viable controller only
+/// when every component is negative (Theta negative definite).
+pub fn is_viable(theta: &[f64]) -> bool {
+    !theta.is_empty() && theta.iter().all(|&t| t < 0.0)
+}
