@@ -1,0 +1,7 @@
+//! The paper's experiments as data: each returns plain structs that the
+//! CLI prints and the lab draws. Timing, files and threads belong to the caller.
+
+pub mod cargo;
+pub mod fig3;
+pub mod fig4;
+pub mod table2;

@@ -1,0 +1,404 @@
+//! Policies over a black-box action-value function `Q(u)` on an input box
+//! (Sec. 3.2 and the baselines of Sec. 4).
+//!
+//! A policy sees only samples of `Q`: it never sees the dynamics `f`, `g`.
+//! Every decision reports the input chosen and how many samples it took,
+//! the honest cost measure of the paper's Fig. 4.
+//!
+//! - [`axial`]: Manhattan (13), Convex Sum (14), Axial Sum (15), all built on
+//!   the eq. (12) axis maximum of [`axis`].
+//! - [`grid`]: the Discrete greedy baseline and HOOT as the paper configured it.
+//! - [`hoo`]: HOO (Bubeck et al.; Mansley et al.) as an option.
+
+pub mod axial;
+pub mod axis;
+pub mod grid;
+pub mod hoo;
+
+use rand::rngs::StdRng;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+use std::str::FromStr;
+
+/// The input set `U = [l_1, u_1] x ... x [l_d, u_d]` containing 0 (eq. 10).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct InputBox {
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+}
+
+/// Why an input box or a policy setting was refused.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PolicyError(pub String);
+
+impl fmt::Display for PolicyError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for PolicyError {}
+
+/// The largest input dimension any policy accepts.
+pub const MAX_INPUT_DIM: usize = 4096;
+
+impl InputBox {
+    /// A box from its bounds; refuses d_u = 0, a huge d_u, non-finite or
+    /// inverted bounds, and boxes that do not contain 0 (eq. 10).
+    pub fn new(lower: Vec<f64>, upper: Vec<f64>) -> Result<Self, PolicyError> {
+        if lower.len() != upper.len() {
+            return Err(PolicyError(format!(
+                "input box: {} lower bounds but {} upper bounds",
+                lower.len(),
+                upper.len()
+            )));
+        }
+        if lower.is_empty() {
+            return Err(PolicyError("input box: d_u must be at least 1".into()));
+        }
+        if lower.len() > MAX_INPUT_DIM {
+            return Err(PolicyError(format!(
+                "input box: d_u = {} exceeds the limit {MAX_INPUT_DIM}",
+                lower.len()
+            )));
+        }
+        for (i, (&l, &u)) in lower.iter().zip(&upper).enumerate() {
+            if !l.is_finite() || !u.is_finite() {
+                return Err(PolicyError(format!("input box: axis {i} has a non-finite bound")));
+            }
+            if l >= u {
+                return Err(PolicyError(format!(
+                    "input box: axis {i} is empty or inverted ({l} >= {u})"
+                )));
+            }
+            if l > 0.0 || u < 0.0 {
+                return Err(PolicyError(format!(
+                    "input box: axis {i} = [{l}, {u}] does not contain 0 (eq. 10)"
+                )));
+            }
+        }
+        Ok(Self { lower, upper })
+    }
+
+    /// The box `[-bound, bound]^d_u`.
+    pub fn symmetric(d_u: usize, bound: f64) -> Result<Self, PolicyError> {
+        Self::new(vec![-bound; d_u], vec![bound; d_u])
+    }
+
+    /// The input dimension d_u.
+    pub fn dim(&self) -> usize {
+        self.lower.len()
+    }
+
+    /// Lower bounds `l_i`.
+    pub fn lower(&self) -> &[f64] {
+        &self.lower
+    }
+
+    /// Upper bounds `u_i`.
+    pub fn upper(&self) -> &[f64] {
+        &self.upper
+    }
+
+    /// Whether `u` lies in the box.
+    pub fn contains(&self, u: &[f64]) -> bool {
+        u.len() == self.dim()
+            && u.iter().zip(self.lower.iter().zip(&self.upper)).all(|(&x, (&l, &h))| l <= x && x <= h)
+    }
+}
+
+/// The policies of the paper and its baselines.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PolicyKind {
+    /// Eq. (13): axis maxima in sequence, each through the point built so far.
+    Manhattan,
+    /// Eq. (14): the convex combination of the axis maxima through 0.
+    ConvexSum,
+    /// Eq. (15): the better of Convex Sum and the plain sum of the axis maxima.
+    AxialSum,
+    /// Greedy over an equidistant grid (13 values per axis in the paper).
+    Discrete,
+    /// HOOT as the paper configured it: three hierarchical grid levels.
+    Hoot,
+    /// Hierarchical optimistic optimisation (HOO) over the input box.
+    Hoo,
+}
+
+impl PolicyKind {
+    /// Every policy, the paper's order of Table 3 (baselines first) plus HOO.
+    pub const ALL: [PolicyKind; 6] = [
+        Self::Discrete,
+        Self::Hoot,
+        Self::Manhattan,
+        Self::AxialSum,
+        Self::ConvexSum,
+        Self::Hoo,
+    ];
+
+    /// The paper's five policies (Table 3, Fig. 4).
+    pub const PAPER: [PolicyKind; 5] = [
+        Self::Discrete,
+        Self::Hoot,
+        Self::Manhattan,
+        Self::AxialSum,
+        Self::ConvexSum,
+    ];
+
+    /// The three axial policies of Sec. 3.2.
+    pub const AXIAL: [PolicyKind; 3] = [Self::Manhattan, Self::AxialSum, Self::ConvexSum];
+
+    /// The command-line name (`convex-sum`, ...).
+    pub fn cli_name(self) -> &'static str {
+        match self {
+            Self::Manhattan => "manhattan",
+            Self::ConvexSum => "convex-sum",
+            Self::AxialSum => "axial-sum",
+            Self::Discrete => "discrete",
+            Self::Hoot => "hoot",
+            Self::Hoo => "hoo",
+        }
+    }
+
+    /// The name used in JSON output keys (`convex_sum`, ...).
+    pub fn key(self) -> &'static str {
+        match self {
+            Self::Manhattan => "manhattan",
+            Self::ConvexSum => "convex_sum",
+            Self::AxialSum => "axial_sum",
+            Self::Discrete => "discrete",
+            Self::Hoot => "hoot",
+            Self::Hoo => "hoo",
+        }
+    }
+
+    /// The paper's name for a person to read.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Manhattan => "Manhattan",
+            Self::ConvexSum => "Convex Sum",
+            Self::AxialSum => "Axial Sum",
+            Self::Discrete => "Discrete",
+            Self::Hoot => "HOOT",
+            Self::Hoo => "HOO",
+        }
+    }
+
+    /// Whether this is one of the three axial policies (linear in d_u).
+    pub fn is_axial(self) -> bool {
+        Self::AXIAL.contains(&self)
+    }
+}
+
+impl fmt::Display for PolicyKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.cli_name())
+    }
+}
+
+impl FromStr for PolicyKind {
+    type Err = PolicyError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Self::ALL
+            .into_iter()
+            .find(|k| k.cli_name() == s || k.key() == s)
+            .ok_or_else(|| {
+                PolicyError(format!(
+                    "unknown policy '{s}' (expected one of manhattan, convex-sum, axial-sum, discrete, hoot, hoo)"
+                ))
+            })
+    }
+}
+
+/// The settings of every policy; the defaults are the paper's (Sec. 4).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct PolicyParams {
+    /// Eq. (14)'s convex weights `lambda_i`; `None` means `1 / d_u` (Sec. 4).
+    pub lambda_weights: Option<Vec<f64>>,
+    /// Where each axis is sampled, as fractions of the axis interval: a
+    /// fraction `s < 0` samples `t = s |l_i|`, `s >= 0` samples `t = s u_i`.
+    /// Any three distinct points give the same choice (consistency).
+    pub axis_sample_fractions: [f64; 3],
+    /// Grid values per axis of the Discrete policy (13 in the paper).
+    pub discrete_points: usize,
+    /// Grid values per axis at each HOOT level (SPEC: 11).
+    pub hoot_points: usize,
+    /// HOOT's hierarchical levels (3 in the paper).
+    pub hoot_levels: usize,
+    /// HOO's sample budget; `None` means HOOT's, `hoot_levels * hoot_points^d_u`.
+    pub hoo_budget: Option<usize>,
+}
+
+impl Default for PolicyParams {
+    fn default() -> Self {
+        Self {
+            lambda_weights: None,
+            axis_sample_fractions: [-1.0, 0.0, 1.0],
+            discrete_points: 13,
+            hoot_points: 11,
+            hoot_levels: 3,
+            hoo_budget: None,
+        }
+    }
+}
+
+/// The most samples one decision may take; grids beyond it are refused.
+pub const MAX_SAMPLES_PER_DECISION: u64 = 50_000_000;
+
+impl PolicyParams {
+    /// The number of samples of Q one decision takes at input dimension
+    /// `d_u`, or `None` when it overflows. For Convex Sum and Axial Sum this
+    /// counts `Q(0)` once for all axes; an axis with a bound at 0 costs one
+    /// sample more (see [`PolicyParams::axis_points`]).
+    pub fn samples_per_decision(&self, kind: PolicyKind, d_u: usize) -> Option<u64> {
+        let d = d_u as u64;
+        let shares_zero = self.axis_sample_fractions.contains(&0.0);
+        let grid = |points: usize| (points as u64).checked_pow(u32::try_from(d_u).ok()?);
+        match kind {
+            PolicyKind::Manhattan => Some(3 * d + 1),
+            PolicyKind::ConvexSum if shares_zero => Some(2 * d + 2),
+            PolicyKind::ConvexSum => Some(3 * d + 1),
+            PolicyKind::AxialSum if shares_zero => Some(2 * d + 3),
+            PolicyKind::AxialSum => Some(3 * d + 2),
+            PolicyKind::Discrete => grid(self.discrete_points),
+            PolicyKind::Hoot => grid(self.hoot_points)?.checked_mul(self.hoot_levels as u64),
+            PolicyKind::Hoo => match self.hoo_budget {
+                Some(b) => Some(b as u64),
+                None => grid(self.hoot_points)?.checked_mul(self.hoot_levels as u64),
+            },
+        }
+    }
+
+    /// Checks these settings for a policy at input dimension `d_u`.
+    pub fn validate(&self, kind: PolicyKind, d_u: usize) -> Result<(), PolicyError> {
+        let f = self.axis_sample_fractions;
+        if f.iter().any(|s| !s.is_finite() || !(-1.0..=1.0).contains(s)) {
+            return Err(PolicyError("axis sample fractions must lie in [-1, 1]".into()));
+        }
+        if f[0] == f[1] || f[1] == f[2] || f[0] == f[2] {
+            return Err(PolicyError("axis sample fractions must be three distinct points".into()));
+        }
+        if let Some(w) = &self.lambda_weights {
+            if w.len() != d_u {
+                return Err(PolicyError(format!(
+                    "lambda weights: {} given for d_u = {d_u}",
+                    w.len()
+                )));
+            }
+            if w.iter().any(|x| !x.is_finite() || *x < 0.0) {
+                return Err(PolicyError("lambda weights must be finite and >= 0".into()));
+            }
+            let sum: f64 = w.iter().sum();
+            if (sum - 1.0).abs() > 1e-9 {
+                return Err(PolicyError(format!("lambda weights must sum to 1 (they sum to {sum})")));
+            }
+        }
+        if self.discrete_points < 2 || self.hoot_points < 2 {
+            return Err(PolicyError("grids need at least 2 points per axis".into()));
+        }
+        if self.hoot_levels == 0 {
+            return Err(PolicyError("HOOT needs at least one level".into()));
+        }
+        if self.hoo_budget == Some(0) {
+            return Err(PolicyError("HOO needs a budget of at least 1 sample".into()));
+        }
+        match self.samples_per_decision(kind, d_u) {
+            Some(n) if n <= MAX_SAMPLES_PER_DECISION => Ok(()),
+            _ => Err(PolicyError(format!(
+                "{} at d_u = {d_u} would take more than {MAX_SAMPLES_PER_DECISION} samples per decision",
+                kind.label()
+            ))),
+        }
+    }
+
+    /// Eq. (14)'s weight on axis `i` of `d_u`.
+    pub fn lambda(&self, i: usize, d_u: usize) -> f64 {
+        match &self.lambda_weights {
+            Some(w) => w[i],
+            None => 1.0 / d_u as f64,
+        }
+    }
+
+    /// The three axis offsets `t_j` for an axis `[lower, upper]`. Where the
+    /// fractions collapse onto one point (an axis with `lower = 0` or
+    /// `upper = 0`), the axis is sampled at its ends and midpoint instead;
+    /// by consistency the choice is the same.
+    pub fn axis_points(&self, lower: f64, upper: f64) -> [f64; 3] {
+        let t = self.axis_sample_fractions.map(|s| if s < 0.0 { -s * lower } else { s * upper });
+        if t[0] == t[1] || t[1] == t[2] || t[0] == t[2] {
+            [lower, 0.5 * (lower + upper), upper]
+        } else {
+            t
+        }
+    }
+}
+
+/// One decision of a policy.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Decision {
+    /// The input chosen, inside the box.
+    pub u: Vec<f64>,
+    /// `Q(u)` at the chosen input.
+    pub q: f64,
+    /// How many times the policy sampled Q.
+    pub samples: u64,
+    /// Axes on which eq. (12) found no maximum (flat or convex restriction).
+    pub axes_without_maximum: usize,
+}
+
+/// A policy: a kind with its settings.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Policy {
+    /// Which policy.
+    pub kind: PolicyKind,
+    /// Its settings.
+    #[serde(default)]
+    pub params: PolicyParams,
+}
+
+impl Policy {
+    /// A policy with the paper's settings.
+    pub fn new(kind: PolicyKind) -> Self {
+        Self { kind, params: PolicyParams::default() }
+    }
+
+    /// Chooses an input in `bounds` from samples of `q` alone.
+    ///
+    /// The settings must have passed [`PolicyParams::validate`] for this
+    /// dimension; `rng` is used by HOO only.
+    pub fn decide(
+        &self,
+        q: &mut dyn FnMut(&[f64]) -> f64,
+        bounds: &InputBox,
+        rng: &mut StdRng,
+    ) -> Decision {
+        let mut samples = 0u64;
+        let mut counted = |u: &[f64]| {
+            samples += 1;
+            q(u)
+        };
+        let p = &self.params;
+        let (u, q_u, axes_without_maximum) = match self.kind {
+            PolicyKind::Manhattan => axial::manhattan(&mut counted, bounds, p),
+            PolicyKind::ConvexSum => axial::convex_sum(&mut counted, bounds, p),
+            PolicyKind::AxialSum => axial::axial_sum(&mut counted, bounds, p),
+            PolicyKind::Discrete => {
+                let (u, q) = grid::discrete(&mut counted, bounds, p.discrete_points);
+                (u, q, 0)
+            }
+            PolicyKind::Hoot => {
+                let (u, q) = grid::hoot(&mut counted, bounds, p.hoot_points, p.hoot_levels);
+                (u, q, 0)
+            }
+            PolicyKind::Hoo => {
+                let budget = p
+                    .samples_per_decision(PolicyKind::Hoo, bounds.dim())
+                    .unwrap_or(MAX_SAMPLES_PER_DECISION);
+                let (u, q) = hoo::hoo(&mut counted, bounds, budget, rng);
+                (u, q, 0)
+            }
+        };
+        Decision { u, q: q_u, samples, axes_without_maximum }
+    }
+}
