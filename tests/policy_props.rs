@@ -142,7 +142,7 @@ proptest! {
     /// Discrete equals brute force over its grid; HOOT and HOO stay in U.
     #[test]
     fn baselines_match_brute_force_and_stay_in_the_box(case in case(3, false)) {
-        let n = 13;
+        let n: usize = 13;
         let d = decide(PolicyKind::Discrete, PolicyParams::default(), &case);
         let dim = case.q.dim();
         let mut best = f64::NEG_INFINITY;
@@ -150,7 +150,7 @@ proptest! {
             let u: Vec<f64> = (0..dim).map(|i| {
                 let idx = (k / n.pow((dim - 1 - i) as u32)) % n;
                 let (l, h) = (case.bounds.lower()[i], case.bounds.upper()[i]);
-                l + (h - l) * idx as f64 / (n - 1) as f64
+                if idx + 1 == n { h } else { l + (h - l) * idx as f64 / (n - 1) as f64 }
             }).collect();
             best = best.max(case.q.value(&u));
         }

@@ -14,8 +14,8 @@ fn best_on_grid(
 ) -> (Vec<f64>, f64) {
     let d = lower.len();
     let value_at = |i: usize, k: usize| {
-        if upper[i] == lower[i] {
-            lower[i]
+        if k + 1 == points {
+            upper[i]
         } else {
             lower[i] + (upper[i] - lower[i]) * k as f64 / (points - 1) as f64
         }
