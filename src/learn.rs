@@ -36,7 +36,10 @@ pub enum FitRule {
     },
 }
 
-/// Algorithm 1's settings (SPEC section 2 and our research defaults).
+/// Algorithm 1's settings. Defaults: SPEC section 2, except that the state
+/// set is drawn afresh every iteration (the paper's line 5 read literally)
+/// with a 300-iteration cap, which our search found far more reliable than
+/// one fixed set (REPRODUCTION.md, "Cargo delivery: parameters").
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct LearnParams {
@@ -49,7 +52,7 @@ pub struct LearnParams {
     /// The relative stop rule `eps` on `||theta_l - theta_{l-1}||`.
     pub eps_relative: f64,
     /// Draw a fresh state set every iteration (the paper's line 5 read
-    /// literally) instead of one set drawn once and kept.
+    /// literally); `false` draws one set and keeps it (SPEC's proposal).
     pub resample_states: bool,
     /// Beyond the paper: the share of states drawn from the sampling box
     /// shrunk by `near_goal_scale` about the goal.
@@ -67,9 +70,9 @@ impl Default for LearnParams {
         Self {
             gamma: 0.95,
             n_s: 1000,
-            max_iterations: 1000,
+            max_iterations: 300,
             eps_relative: 1e-6,
-            resample_states: false,
+            resample_states: true,
             near_goal_fraction: 0.0,
             near_goal_scale: 0.05,
             fit: FitRule::LeastSquares,
@@ -117,9 +120,7 @@ impl LearnParams {
         if !self.near_goal_fraction.is_finite() || !(0.0..=1.0).contains(&self.near_goal_fraction) {
             return Err(PolicyError("near_goal_fraction must be in [0, 1]".into()));
         }
-        if !self.near_goal_scale.is_finite()
-            || !(self.near_goal_scale > 0.0 && self.near_goal_scale <= 1.0)
-        {
+        if !(self.near_goal_scale > 0.0 && self.near_goal_scale <= 1.0) {
             return Err(PolicyError("near_goal_scale must be in (0, 1]".into()));
         }
         if let FitRule::SignConstrained { margin } = self.fit {

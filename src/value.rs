@@ -48,6 +48,20 @@ impl Feature {
 pub struct QuadraticBasis {
     features: Vec<Feature>,
     state_dim: usize,
+    /// For each feature that is a plain block `||x[a..b]||^2`, its range
+    /// (a fast path of the inner loop); `None` for a general `A_i`.
+    #[serde(skip)]
+    blocks: Vec<Option<(usize, usize)>>,
+}
+
+/// The range `a..b` when `rows` are the unit rows `e_a, ..., e_{b-1}`.
+fn as_block(rows: &[Row]) -> Option<(usize, usize)> {
+    let start = rows.first()?.first()?.0;
+    let unit = rows
+        .iter()
+        .enumerate()
+        .all(|(k, r)| r.len() == 1 && r[0] == (start + k, 1.0));
+    unit.then_some((start, start + rows.len()))
 }
 
 impl QuadraticBasis {
@@ -62,9 +76,20 @@ impl QuadraticBasis {
                 f.name
             );
         }
+        let blocks = features.iter().map(|f| as_block(&f.rows)).collect();
         Self {
             features,
             state_dim,
+            blocks,
+        }
+    }
+
+    /// `F_i(x)`, through the block fast path where it applies.
+    #[inline]
+    fn feature(&self, i: usize, x: &[f64]) -> f64 {
+        match self.blocks.get(i).copied().flatten() {
+            Some((a, b)) => x[a..b].iter().map(|v| v * v).sum(),
+            None => self.features[i].eval(x),
         }
     }
 
@@ -86,8 +111,8 @@ impl QuadraticBasis {
     /// Writes `F(x)` into `out` (length `d_g`).
     #[inline]
     pub fn eval_into(&self, x: &[f64], out: &mut [f64]) {
-        for (f, o) in self.features.iter().zip(out.iter_mut()) {
-            *o = f.eval(x);
+        for (i, o) in out.iter_mut().enumerate().take(self.dim()) {
+            *o = self.feature(i, x);
         }
     }
 

@@ -13,8 +13,9 @@ use serde::{Deserialize, Serialize};
 
 /// The reward's weights:
 /// `rho(x) = -c1 |p|^2 - c2 |eta|^2 - c3 min(z, 0)^2 + c4 [x in goal] - cv |v|^2 - cw |eta_dot|^2`.
-/// The first four terms are the paper's (Sec. 4.2); all weights are SPEC's
-/// proposals (the paper gives none). The default is SPEC's config B.
+/// The first four terms are the paper's (Sec. 4.2); the paper gives no
+/// weights. The default, [`RewardWeights::reproduction`], is what our
+/// search chose (REPRODUCTION.md, "Cargo delivery: parameters").
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct RewardWeights {
@@ -34,11 +35,24 @@ pub struct RewardWeights {
 
 impl Default for RewardWeights {
     fn default() -> Self {
-        Self::config_b()
+        Self::reproduction()
     }
 }
 
 impl RewardWeights {
+    /// Our default: c = (1, 3, 1, 0, 0.02, 0.03), found with resampled
+    /// state sets (see REPRODUCTION.md).
+    pub fn reproduction() -> Self {
+        Self {
+            position: 1.0,
+            swing: 3.0,
+            negative_z: 1.0,
+            goal_bonus: 0.0,
+            velocity: 0.02,
+            swing_rate: 0.03,
+        }
+    }
+
     /// SPEC's config B: c = (1, 10, 1, 0, 0.01, 0.1).
     pub fn config_b() -> Self {
         Self {

@@ -30,6 +30,8 @@ pub enum TaskName {
 /// A reward preset.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Preset {
+    /// Our default: c = (1, 3, 1, 0, 0.02, 0.03).
+    Reproduction,
     /// SPEC config B: c = (1, 10, 1, 0, 0.01, 0.1).
     B,
     /// The paper's terms alone: c = (1, 3, 1, 0, 0, 0).
@@ -56,7 +58,7 @@ pub struct CargoArgs {
     #[arg(long, value_enum)]
     preset: Option<Preset>,
     /// Reward weights c1,c2,c3,c4,cv,cw (position, swing, negative z, goal bonus, velocity, swing rate).
-    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     weights: Option<Vec<f64>>,
     /// Discount gamma in [0, 1).
     #[arg(long)]
@@ -73,9 +75,9 @@ pub struct CargoArgs {
     /// Sampling box half-widths p,v,eta,eta_dot (m, m/s, rad, rad/s).
     #[arg(long = "box", value_delimiter = ',')]
     sampling_box: Option<Vec<f64>>,
-    /// Draw a fresh state set every iteration.
+    /// Keep one state set drawn once (SPEC's proposal) instead of drawing a fresh set every iteration.
     #[arg(long)]
-    resample: bool,
+    fixed_states: bool,
     /// The fit of line 12.
     #[arg(long, value_enum)]
     fit: Option<FitName>,
@@ -89,7 +91,7 @@ pub struct CargoArgs {
     #[arg(long)]
     printed_step: bool,
     /// Start position x,y,z in m (default: a point on the 3 m upper hemisphere per seed).
-    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     start: Option<Vec<f64>>,
     /// Trajectory cap in s.
     #[arg(long)]
@@ -123,6 +125,7 @@ impl CargoArgs {
             None => CargoExperimentParams::default(),
         };
         match self.preset {
+            Some(Preset::Reproduction) => p.task.reward = RewardWeights::reproduction(),
             Some(Preset::B) => p.task.reward = RewardWeights::config_b(),
             Some(Preset::Paper) => p.task.reward = RewardWeights::paper_terms(),
             None => {}
@@ -155,7 +158,9 @@ impl CargoArgs {
             p.task.sampling.swing_rad = b[2];
             p.task.sampling.swing_rate_rad_s = b[3];
         }
-        p.learn.resample_states |= self.resample;
+        if self.fixed_states {
+            p.learn.resample_states = false;
+        }
         match self.fit {
             Some(FitName::Ls) => p.learn.fit = FitRule::LeastSquares,
             Some(FitName::Sign) => p.learn.fit = FitRule::SignConstrained { margin: 1e-6 },
@@ -269,7 +274,7 @@ pub struct PlanArgs {
     #[arg(long, default_value_t = 0)]
     seed: u64,
     /// theta to plan with (comma-separated); learned with --policy from --seed when absent.
-    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     theta: Option<Vec<f64>>,
     /// Write the trajectory as CSV here.
     #[arg(long)]
@@ -305,9 +310,6 @@ pub fn plan(args: PlanArgs) -> Result<(), CliError> {
             (outcome.theta, outcome.viable, true)
         }
     };
-    if !viable {
-        eprintln!("warning: theta {theta:?} is NOT viable (a component is >= 0): this plan is not guaranteed to progress");
-    }
     let t0 = Instant::now();
     let trajectory = cargo::plan(
         &params,
@@ -317,6 +319,9 @@ pub fn plan(args: PlanArgs) -> Result<(), CliError> {
         args.seed,
     )?;
     let planning_time_s = t0.elapsed().as_secs_f64();
+    if !viable {
+        eprintln!("warning: theta {theta:?} is NOT viable (a component is >= 0): this plan is not guaranteed to progress");
+    }
     let m = CargoMetrics::of(&trajectory);
     if let Some(path) = &args.csv {
         write_trajectory_csv(path, &trajectory)?;

@@ -1,0 +1,68 @@
+//! Cargo delivery benchmarks (issue 4): one decision per policy on the
+//! cargo model, a full learning run, and one Table 3 trial per axial
+//! policy. Discrete and HOOT are the baselines, measured in the same run.
+//!
+//! `cargo bench --no-default-features --bench cargo`
+
+use cafvi_lab::experiment::cargo::{self, CargoExperimentParams};
+use cafvi_lab::policy::PolicyKind;
+use cafvi_lab::task::decide;
+use criterion::{criterion_group, criterion_main, Criterion};
+use rand::rngs::StdRng;
+use rand::SeedableRng;
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+/// A viable theta of the order the learner finds.
+const THETA: [f64; 4] = [-23.3, -0.3, -80.0, -0.6];
+
+fn decision(c: &mut Criterion) {
+    let p = CargoExperimentParams::default();
+    let task = p.task().unwrap();
+    let x = [-1.2, 0.8, 0.9, 0.4, -0.3, 0.1, 0.05, -0.08, 0.3, -0.2];
+    let mut group = c.benchmark_group("cargo_decision");
+    for kind in PolicyKind::PAPER {
+        let policy = p.policy(kind);
+        let mut rng = StdRng::seed_from_u64(0);
+        group.bench_function(kind.key(), |b| {
+            b.iter(|| decide(&task, &policy, &THETA, black_box(&x), &mut rng))
+        });
+    }
+    group.finish();
+}
+
+fn learning(c: &mut Criterion) {
+    let mut group = c.benchmark_group("cargo_learning_run");
+    group
+        .sample_size(10)
+        .measurement_time(Duration::from_secs(8));
+    let p = CargoExperimentParams::default();
+    group.bench_function("convex_sum_resampled_300", |b| {
+        b.iter(|| cargo::learn(&p, PolicyKind::ConvexSum, black_box(1)).unwrap())
+    });
+    let mut fixed = CargoExperimentParams::default();
+    fixed.learn.resample_states = false;
+    group.bench_function("convex_sum_fixed_set", |b| {
+        b.iter(|| cargo::learn(&fixed, PolicyKind::ConvexSum, black_box(1)).unwrap())
+    });
+    group.finish();
+}
+
+fn table3_trial(c: &mut Criterion) {
+    let mut group = c.benchmark_group("cargo_table3_trial");
+    group
+        .sample_size(10)
+        .measurement_time(Duration::from_secs(8));
+    let p = CargoExperimentParams::default();
+    let origin = Instant::now();
+    let now = || origin.elapsed().as_secs_f64();
+    for kind in PolicyKind::AXIAL {
+        group.bench_function(kind.key(), |b| {
+            b.iter(|| cargo::trial(&p, kind, black_box(3), &now).unwrap())
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, decision, learning, table3_trial);
+criterion_main!(benches);
