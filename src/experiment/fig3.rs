@@ -165,13 +165,17 @@ pub struct Fig3Cell {
 
 /// Evaluates the three policies on `q`; `None` when `q` is not elliptic.
 pub fn evaluate(q: &Quadratic2, bounds: &InputBox) -> Option<Fig3Cell> {
+    evaluate_with(q, bounds, &mut StdRng::seed_from_u64(0))
+}
+
+/// [`evaluate`] with a caller's generator, which the deterministic axial
+/// policies never draw from (it spares a seeding per cell).
+fn evaluate_with(q: &Quadratic2, bounds: &InputBox, rng: &mut StdRng) -> Option<Fig3Cell> {
     let optimum = q.box_maximum(bounds)?;
     let q0 = q.value(&[0.0, 0.0]);
     let best_gain = q.value(&optimum) - q0;
-    // The axial policies are deterministic; the generator is never drawn from.
-    let mut rng = StdRng::seed_from_u64(0);
     let outcomes = FIG3_POLICIES.map(|kind| {
-        let decision = Policy::new(kind).decide(&mut |u| q.value(u), bounds, &mut rng);
+        let decision = Policy::new(kind).decide(&mut |u| q.value(u), bounds, rng);
         let u = [decision.u[0], decision.u[1]];
         let dq = q.value(&u) - q0;
         let du = ((u[0] - optimum[0]).powi(2) + (u[1] - optimum[1]).powi(2)).sqrt();
@@ -200,7 +204,10 @@ impl Fig3 {
 /// Computes one row (fixed `iy`) of the grid.
 pub fn row(params: &Fig3Params, bounds: &InputBox, iy: usize) -> Vec<Option<Fig3Cell>> {
     let y = params.y.value(iy);
-    (0..params.x.steps).map(|ix| evaluate(&params.quadratic(params.x.value(ix), y), bounds)).collect()
+    let mut rng = StdRng::seed_from_u64(0);
+    (0..params.x.steps)
+        .map(|ix| evaluate_with(&params.quadratic(params.x.value(ix), y), bounds, &mut rng))
+        .collect()
 }
 
 /// Computes the grid, calling `progress(rows_done)` after each row.

@@ -79,9 +79,11 @@ pub fn convex_sum(
     bounds: &InputBox,
     params: &PolicyParams,
 ) -> AxialChoice {
-    let (maxima, flat) = axis_maxima_through_origin(q, bounds, params);
+    let (mut u, flat) = axis_maxima_through_origin(q, bounds, params);
     let d_u = bounds.dim();
-    let u: Vec<f64> = maxima.iter().enumerate().map(|(i, m)| params.lambda(i, d_u) * m).collect();
+    for (i, m) in u.iter_mut().enumerate() {
+        *m *= params.lambda(i, d_u);
+    }
     let value = q(&u);
     (u, value, flat)
 }
