@@ -390,9 +390,12 @@ pub fn fig4(args: Fig4Args) -> Result<(), CliError> {
             .collect();
         return print_json(&json!({ "rows": rows }));
     }
-    println!("{:<12} {:>5} {:>14} {:>10}", "method", "d_u", "decision (us)", "samples");
+    // Each sample reads a d_u-dimensional input, so the time per sample and
+    // dimension is the flat line: the policy's own overhead per sample.
+    println!("{:<12} {:>5} {:>14} {:>10} {:>22}", "method", "d_u", "decision (us)", "samples", "ns / (sample * d_u)");
     for r in rows {
-        println!("{:<12} {:>5} {:>14.3} {:>10}", r.policy.label(), r.d_u, r.decision_time_s * 1e6, r.samples);
+        let per = r.decision_time_s * 1e9 / (r.samples as f64 * r.d_u as f64);
+        println!("{:<12} {:>5} {:>14.3} {:>10} {:>22.2}", r.policy.label(), r.d_u, r.decision_time_s * 1e6, r.samples, per);
     }
     Ok(())
 }
