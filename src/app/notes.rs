@@ -8,10 +8,12 @@ pub struct Notes {
 }
 
 impl Notes {
-    /// Adds a message, unless the same one is already showing.
+    /// Adds a message, unless the same one is already showing, and logs it
+    /// as a warning (the browser's console, or stderr natively).
     pub fn push(&mut self, message: impl Into<String>) {
         let message = message.into();
         if !self.messages.contains(&message) {
+            log::warn!("{message}");
             self.messages.push(message);
         }
     }
@@ -32,7 +34,7 @@ impl Notes {
         let mut dismissed = None;
         for (index, message) in self.messages.iter().enumerate() {
             ui.horizontal(|ui| {
-                ui.colored_label(colour, format!("⚠ {message}"));
+                ui.colored_label(colour, format!("Note: {message}"));
                 if ui.small_button("Dismiss").clicked() {
                     dismissed = Some(index);
                 }

@@ -126,7 +126,7 @@ const METHOD: [(&str, &str, &str); 7] = [
         "A learned θ is trusted only if all its components are negative: then every step of \
          an admissible policy raises V and the system progresses to the goal. Otherwise the \
          run is not viable, and the lab says so wherever that θ is used.",
-        "viable  ⇔  θ_i < 0 for every i",
+        "viable  if and only if  θ_i < 0 for every i",
     ),
 ];
 
@@ -210,15 +210,18 @@ impl PaperPanel {
     }
 }
 
-/// A map row's code cell: the file and its main item, or "planned".
+/// A map row's code cell: the file, with its main item below it, or
+/// "planned".
 fn code_ui(ui: &mut egui::Ui, code: Code) {
     match code {
         Code::Module { path, item } => {
-            let text = match item {
-                Some(item) => format!("{path}  {item}"),
-                None => path.to_owned(),
-            };
-            ui.label(egui::RichText::new(text).monospace());
+            ui.vertical(|ui| {
+                ui.add(egui::Label::new(egui::RichText::new(path).monospace()).extend());
+                if let Some(item) = item {
+                    let item = egui::RichText::new(item).monospace().weak();
+                    ui.add(egui::Label::new(item).extend());
+                }
+            });
         }
         Code::Planned => {
             ui.label(

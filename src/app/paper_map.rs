@@ -110,14 +110,14 @@ pub const PAPER_MAP: &[MapRow] = &[
         what: "grid and hierarchical-grid greedy baselines",
         kind: Kind::Baseline,
         code: module("src/policy/grid.rs"),
-        panel: Some("Policies"),
+        panel: Some("Scaling"),
     },
     MapRow {
         paper: "HOO",
         what: "hierarchical optimistic optimisation (option)",
         kind: Kind::Baseline,
         code: module("src/policy/hoo.rs"),
-        panel: Some("Policies"),
+        panel: Some("Scaling"),
     },
     MapRow {
         paper: "Table 2",

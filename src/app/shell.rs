@@ -28,6 +28,9 @@ pub struct LabApp {
     notes: Notes,
     /// Whether "cafvi-lab started" has been logged.
     started: bool,
+    /// Whether to save at the next frame: the stored state was unreadable
+    /// and has been reset, so the damaged copy is overwritten at once.
+    save_now: bool,
     /// The URL hash as last seen or written, on the web.
     #[cfg(target_arch = "wasm32")]
     seen_hash: Option<String>,
@@ -41,10 +44,7 @@ impl LabApp {
             .storage
             .and_then(|storage| storage.get_string(STORAGE_KEY));
         #[cfg(target_arch = "wasm32")]
-        let url_hash = {
-            super::url_hash::repaint_on_change(&cc.egui_ctx);
-            super::url_hash::read()
-        };
+        let url_hash = super::url_hash::read();
         #[cfg(not(target_arch = "wasm32"))]
         let url_hash = None;
         Self::from_start(
@@ -61,16 +61,19 @@ impl LabApp {
     /// reported in a note; nothing here panics.
     pub fn from_start(mut panels: Vec<Box<dyn Panel>>, start: StartUp) -> Self {
         let mut notes = Notes::default();
+        let mut save_now = false;
         let state = match start.stored_state.as_deref() {
             None => AppState::default(),
             Some(text) => decode_state(text).unwrap_or_else(|err| {
                 notes.push(err.to_string());
+                save_now = true;
                 AppState::default()
             }),
         };
         for panel in &mut panels {
             if let Some(settings) = state.panels.get(panel.id()) {
                 if let Err(reason) = panel.load_settings(settings.clone()) {
+                    save_now = true;
                     notes.push(format!(
                         "The stored settings of the {} panel could not be read ({reason}); \
                          it starts from its defaults.",
@@ -94,6 +97,7 @@ impl LabApp {
             applied_theme: None,
             notes,
             started: false,
+            save_now,
             #[cfg(target_arch = "wasm32")]
             seen_hash: None,
         };
@@ -269,7 +273,7 @@ impl eframe::App for LabApp {
         #[cfg(target_arch = "wasm32")]
         self.sync_url_hash();
         if self.applied_theme != Some(self.theme) {
-            ctx.set_theme(self.theme.egui_theme());
+            self.theme.apply(ctx);
             self.applied_theme = Some(self.theme);
         }
         if let Some(panel) = self.panels.get_mut(self.active) {
@@ -277,8 +281,15 @@ impl eframe::App for LabApp {
         }
     }
 
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         self.shell_ui(ui);
+        if self.save_now {
+            self.save_now = false;
+            if let Some(storage) = frame.storage_mut() {
+                eframe::App::save(self, storage);
+                storage.flush();
+            }
+        }
         if !self.started {
             self.started = true;
             log::info!("cafvi-lab started");
@@ -330,6 +341,17 @@ mod tests {
         assert_eq!(app.theme(), ThemeChoice::Dark);
         assert_eq!(app.notes().len(), 1);
         assert!(app.notes()[0].contains("reset"), "{:?}", app.notes());
+    }
+
+    #[test]
+    fn only_unreadable_stored_state_is_overwritten_at_once() {
+        assert!(!start(None, None).save_now);
+        assert!(!start(None, Some("#nonsense")).save_now);
+        assert!(start(Some("[]"), None).save_now);
+        let stored = r#"{"version": 1, "panels": {"paper": "yes"}}"#;
+        assert!(start(Some(stored), None).save_now);
+        let stored = encode_state(&AppState::default());
+        assert!(!start(Some(&stored), None).save_now);
     }
 
     #[test]

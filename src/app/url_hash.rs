@@ -1,8 +1,6 @@
-//! The browser's URL hash: read it, write it, and repaint when a person
-//! changes it (typing a new one, or back/forward). Web only.
-
-use wasm_bindgen::closure::Closure;
-use wasm_bindgen::JsCast as _;
+//! The browser's URL hash: read it and write it. Web only. (eframe already
+//! asks for a frame on every `hashchange`, so the shell sees a hash that a
+//! person typed, or went back or forward to, at its next frame.)
 
 /// The current hash with its `#`, or `None` without a window.
 pub fn read() -> Option<String> {
@@ -31,20 +29,4 @@ pub fn replace(hash: &str) {
     if let Err(err) = result {
         log::warn!("could not replace the URL hash with {hash}: {err:?}");
     }
-}
-
-/// Asks egui for a frame whenever the hash changes, so the shell can follow
-/// it. The listener lives as long as the page.
-pub fn repaint_on_change(ctx: &egui::Context) {
-    let Some(window) = web_sys::window() else {
-        return;
-    };
-    let ctx = ctx.clone();
-    let listener = Closure::<dyn FnMut()>::new(move || ctx.request_repaint());
-    if let Err(err) =
-        window.add_event_listener_with_callback("hashchange", listener.as_ref().unchecked_ref())
-    {
-        log::warn!("could not listen for URL hash changes: {err:?}");
-    }
-    listener.forget();
 }

@@ -1,0 +1,301 @@
+// The lab in a real browser: serves the release web build (trunk's dist/)
+// on a free port of 127.0.0.1, drives Debian's Chromium through
+// playwright-core, and fails on any console error, page error or missed
+// expectation. Screenshots go to target/browser/ for a person to look at.
+//
+//   node tests/browser/run.mjs [DIST_DIR]      (default: dist)
+//
+// Environment: CHROMIUM (default /usr/bin/chromium); CAFVI_WEBGPU=1 tries the
+// WebGPU path on SwiftShader instead of the default WebGL2 fallback.
+
+import { createServer } from "node:http";
+import {
+  mkdirSync,
+  mkdtempSync,
+  readdirSync,
+  readFileSync,
+  rmSync,
+  statSync,
+  writeFileSync,
+} from "node:fs";
+import { tmpdir } from "node:os";
+import { extname, join, normalize, resolve, sep } from "node:path";
+import { fileURLToPath } from "node:url";
+import { inflateSync } from "node:zlib";
+import { chromium } from "playwright-core";
+
+const REPO = resolve(fileURLToPath(new URL("../..", import.meta.url)));
+const DIST = resolve(process.argv[2] ?? join(REPO, "dist"));
+const OUT = join(REPO, "target", "browser");
+const STARTED = "cafvi-lab started";
+const START_TIMEOUT_MS = 180_000;
+const VIEWPORT = { width: 1280, height: 800 };
+// The "Light" button of the top bar (the dark/light switch comes first),
+// in CSS pixels at device scale factor 1.
+const LIGHT_BUTTON = { x: 84, y: 14 };
+
+const MIME = {
+  ".html": "text/html; charset=utf-8",
+  ".js": "text/javascript; charset=utf-8",
+  ".wasm": "application/wasm",
+  ".css": "text/css; charset=utf-8",
+  ".svg": "image/svg+xml",
+  ".png": "image/png",
+  ".json": "application/json",
+};
+
+/** A page of the lab's origin without the lab, to edit its storage while no lab runs. */
+const BLANK = "/__blank";
+
+/** A static file server for `root` on 127.0.0.1, on a port the OS picks. */
+function serve(root) {
+  const server = createServer((request, response) => {
+    const path = decodeURIComponent(new URL(request.url, "http://x").pathname);
+    if (path === BLANK) {
+      response.writeHead(200, { "content-type": MIME[".html"] }).end("<!DOCTYPE html><title>blank</title>");
+      return;
+    }
+    const file = normalize(join(root, path.endsWith("/") ? path + "index.html" : path));
+    if (!file.startsWith(root + sep)) {
+      response.writeHead(403).end();
+      return;
+    }
+    try {
+      const body = readFileSync(file);
+      response.writeHead(200, { "content-type": MIME[extname(file)] ?? "application/octet-stream" });
+      response.end(body);
+    } catch {
+      response.writeHead(404).end("not found");
+    }
+  });
+  return new Promise((done) => server.listen(0, "127.0.0.1", () => done(server)));
+}
+
+/** Decodes an 8-bit, non-interlaced RGB or RGBA PNG (what Chromium writes). */
+function decodePng(png) {
+  let pos = 8;
+  let header;
+  const data = [];
+  while (pos < png.length) {
+    const length = png.readUInt32BE(pos);
+    const type = png.toString("ascii", pos + 4, pos + 8);
+    const chunk = png.subarray(pos + 8, pos + 8 + length);
+    if (type === "IHDR") {
+      header = {
+        width: chunk.readUInt32BE(0),
+        height: chunk.readUInt32BE(4),
+        depth: chunk[8],
+        colour: chunk[9],
+        interlace: chunk[12],
+      };
+    } else if (type === "IDAT") {
+      data.push(chunk);
+    } else if (type === "IEND") {
+      break;
+    }
+    pos += 12 + length;
+  }
+  const { width, height, depth, colour, interlace } = header;
+  if (depth !== 8 || (colour !== 2 && colour !== 6) || interlace !== 0) {
+    throw new Error(`unsupported PNG: depth ${depth}, colour type ${colour}, interlace ${interlace}`);
+  }
+  const bpp = colour === 6 ? 4 : 3;
+  const stride = width * bpp;
+  const raw = inflateSync(Buffer.concat(data));
+  const pixels = Buffer.alloc(height * stride);
+  for (let y = 0; y < height; y++) {
+    const filter = raw[y * (stride + 1)];
+    const line = y * (stride + 1) + 1;
+    const row = y * stride;
+    for (let x = 0; x < stride; x++) {
+      const a = x >= bpp ? pixels[row + x - bpp] : 0;
+      const b = y > 0 ? pixels[row - stride + x] : 0;
+      const c = x >= bpp && y > 0 ? pixels[row - stride + x - bpp] : 0;
+      let predictor = 0;
+      if (filter === 1) predictor = a;
+      else if (filter === 2) predictor = b;
+      else if (filter === 3) predictor = (a + b) >> 1;
+      else if (filter === 4) {
+        const p = a + b - c;
+        const pa = Math.abs(p - a);
+        const pb = Math.abs(p - b);
+        const pc = Math.abs(p - c);
+        predictor = pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+      }
+      pixels[row + x] = (raw[line + x] + predictor) & 0xff;
+    }
+  }
+  return { width, height, bpp, pixels };
+}
+
+/** The mean luma (0-255) of a PNG. */
+function meanLuma(png) {
+  const { width, height, bpp, pixels } = decodePng(png);
+  let sum = 0;
+  for (let i = 0; i < width * height; i++) {
+    const p = i * bpp;
+    sum += 0.299 * pixels[p] + 0.587 * pixels[p + 1] + 0.114 * pixels[p + 2];
+  }
+  return sum / (width * height);
+}
+
+function fail(message) {
+  throw new Error(message);
+}
+
+async function main() {
+  const index = join(DIST, "index.html");
+  try {
+    statSync(index);
+  } catch {
+    fail(`${index} is missing: build the web lab first (trunk build --release)`);
+  }
+  mkdirSync(OUT, { recursive: true });
+  const server = await serve(DIST);
+  const base = `http://127.0.0.1:${server.address().port}/`;
+  const profile = mkdtempSync(join(tmpdir(), "cafvi-chromium-"));
+  const args = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    ...(process.env.CAFVI_WEBGPU === "1"
+      ? [
+          "--enable-unsafe-webgpu",
+          "--enable-features=Vulkan",
+          "--use-vulkan=swiftshader",
+          "--use-angle=swiftshader",
+        ]
+      : ["--disable-gpu"]),
+  ];
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
+    headless: true,
+    args,
+    viewport: VIEWPORT,
+    deviceScaleFactor: 1,
+  });
+  const log = [];
+  const errors = [];
+  let started = 0;
+  let onStarted = () => {};
+  try {
+    const page = context.pages()[0] ?? (await context.newPage());
+    page.on("console", (message) => {
+      const line = `[${message.type()}] ${message.text()}`;
+      log.push(line);
+      if (message.type() === "error") errors.push(line);
+      if (message.text().includes(STARTED)) {
+        started += 1;
+        onStarted();
+      }
+    });
+    page.on("pageerror", (error) => {
+      log.push(`[pageerror] ${error.message}`);
+      errors.push(`page error: ${error.message}`);
+    });
+    /** Resolves once "cafvi-lab started" has been logged `count` times in all. */
+    const waitForStart = (count) =>
+      new Promise((done, reject) => {
+        const timer = setTimeout(
+          () => reject(new Error(`no "${STARTED}" within ${START_TIMEOUT_MS / 1000} s`)),
+          START_TIMEOUT_MS,
+        );
+        onStarted = () => {
+          if (started >= count) {
+            clearTimeout(timer);
+            done();
+          }
+        };
+        onStarted();
+      });
+    const checkNoErrors = (when) => {
+      if (errors.length > 0) fail(`console errors ${when}:\n  ${errors.join("\n  ")}`);
+    };
+    const settle = () => page.waitForTimeout(800);
+
+    // 1. Start on #paper and time it.
+    const navigated = Date.now();
+    await page.goto(`${base}#paper`);
+    await waitForStart(1);
+    const firstFrameMs = Date.now() - navigated;
+    await settle();
+    checkNoErrors("at start-up");
+    if ((await page.$("#loading")) !== null) fail("the loading text is still there after start-up");
+    const dark = await page.screenshot({ path: join(OUT, "01-paper-dark.png") });
+
+    // 2. Click "Light": the picture must change, and get lighter.
+    await page.mouse.click(LIGHT_BUTTON.x, LIGHT_BUTTON.y);
+    await settle();
+    const light = await page.screenshot({ path: join(OUT, "02-paper-light.png") });
+    const [darkLuma, lightLuma] = [meanLuma(dark), meanLuma(light)];
+    if (dark.equals(light)) fail("clicking the Light switch did not change the picture");
+    if (lightLuma < darkLuma + 60) {
+      fail(`the light theme is not lighter: mean luma ${darkLuma.toFixed(0)} -> ${lightLuma.toFixed(0)}`);
+    }
+    const hash = await page.evaluate(() => location.hash);
+    if (hash !== "#paper") fail(`the URL hash is ${JSON.stringify(hash)}, expected "#paper"`);
+    checkNoErrors("after clicking Light");
+
+    // 3. Reload on an unknown hash: the lab falls back to #paper (with a note).
+    await page.goto(`${base}index.html#no-such-panel`);
+    await waitForStart(2);
+    await settle();
+    await page.screenshot({ path: join(OUT, "03-unknown-hash.png") });
+    const fallback = await page.evaluate(() => location.hash);
+    if (fallback !== "#paper") fail(`an unknown hash became ${JSON.stringify(fallback)}, expected "#paper"`);
+    checkNoErrors("on an unknown hash");
+
+    const warned = (text) => log.some((line) => line.startsWith("[warning]") && line.includes(text));
+    if (!warned('no panel "#no-such-panel"')) fail("no note about the unknown hash");
+
+    // 4. Damaged stored settings do not stop the lab: they are reset, with a
+    // note, and overwritten at once. (Damaged from a page without the lab, so
+    // that no running lab saves over the damage.)
+    await page.goto(`${base}${BLANK.slice(1)}`);
+    await page.evaluate(() => localStorage.setItem("cafvi-lab", "{ this is not JSON"));
+    await page.goto(`${base}#paper`);
+    await waitForStart(3);
+    await settle();
+    await page.screenshot({ path: join(OUT, "04-damaged-settings.png") });
+    if (!warned("could not be read")) fail("no note about the damaged settings");
+    const stored = await page.evaluate(() => localStorage.getItem("cafvi-lab"));
+    let version;
+    try {
+      version = JSON.parse(stored).version;
+    } catch (error) {
+      fail(`the damaged settings were not overwritten: ${stored} (${error.message})`);
+    }
+    if (version !== 1) fail(`the reset settings are ${stored}, expected version 1`);
+    checkNoErrors("with damaged stored settings");
+
+    const wasm = statSync(join(DIST, readdirWasm(DIST))).size;
+    console.log(`browser: ${args.includes("--disable-gpu") ? "WebGL2 (SwiftShader)" : "WebGPU try (SwiftShader)"}`);
+    console.log(`wasm: ${(wasm / 1e6).toFixed(2)} MB`);
+    console.log(`time from navigation to first frame: ${firstFrameMs} ms`);
+    console.log(`mean luma dark ${darkLuma.toFixed(0)}, light ${lightLuma.toFixed(0)}`);
+    console.log(`screenshots: ${OUT}`);
+    console.log("browser test: 1 passed, 0 failed");
+  } finally {
+    writeFileSync(join(OUT, "console.log"), log.join("\n") + "\n");
+    await context.close();
+    server.close();
+    rmSync(profile, { recursive: true, force: true });
+  }
+}
+
+/** The name of the one .wasm file in `dir`. */
+function readdirWasm(dir) {
+  const names = readdirSync(dir).filter((name) => name.endsWith(".wasm"));
+  if (names.length !== 1) fail(`expected one .wasm in ${dir}, found ${names.length}`);
+  return names[0];
+}
+
+main().catch((error) => {
+  console.error(`browser test failed: ${error.message}`);
+  console.error("browser test: 0 passed, 1 failed");
+  process.exit(1);
+});
