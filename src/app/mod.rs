@@ -40,14 +40,23 @@
 //! "(coming)") follow from that. The egui_kittest test in `tests/ui_shell.rs`
 //! then finds the new tab by its label and clicks it, with no change.
 
+mod fig2_view;
+mod fig3_job;
+mod fig4_job;
+pub mod heatmap;
 mod nav;
 mod notes;
 mod panel;
 mod paper;
+pub mod palette;
 pub mod paper_map;
+mod policies;
+mod policies_controls;
 mod registry;
 pub mod route;
+mod scaling;
 mod shell;
+mod table2_view;
 pub mod state;
 mod theme;
 #[cfg(target_arch = "wasm32")]

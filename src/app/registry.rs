@@ -1,10 +1,16 @@
 //! The list of panels: the one place a new panel is registered.
 
 use super::paper::PaperPanel;
+use super::policies::PoliciesPanel;
+use super::scaling::ScalingPanel;
 use super::Panel;
 
 /// Every panel of the lab, in tab order; the first is the default. To add a
 /// panel, add one line here (see the module docs of [`crate::app`]).
 pub fn panels() -> Vec<Box<dyn Panel>> {
-    vec![Box::new(PaperPanel::default())]
+    vec![
+        Box::new(PaperPanel::default()),
+        Box::new(PoliciesPanel::default()),
+        Box::new(ScalingPanel::default()),
+    ]
 }
