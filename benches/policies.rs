@@ -24,7 +24,9 @@ fn decision_d3(c: &mut Criterion) {
     let mut group = c.benchmark_group("decision_d3");
     for kind in PolicyKind::ALL {
         let mut rng = StdRng::seed_from_u64(0);
-        group.bench_function(kind.key(), |b| b.iter(|| fig4::decide(kind, black_box(&q), &bounds, &mut rng)));
+        group.bench_function(kind.key(), |b| {
+            b.iter(|| fig4::decide(kind, black_box(&q), &bounds, &mut rng))
+        });
     }
     group.finish();
 }
@@ -32,7 +34,9 @@ fn decision_d3(c: &mut Criterion) {
 fn fig3_grid(c: &mut Criterion) {
     let params = Fig3Params::default();
     let mut group = c.benchmark_group("fig3_grid");
-    group.sample_size(20).measurement_time(Duration::from_secs(5));
+    group
+        .sample_size(20)
+        .measurement_time(Duration::from_secs(5));
     group.bench_function("201x181_three_policies", |b| {
         b.iter(|| fig3::compute(black_box(&params), |_| {}).unwrap())
     });

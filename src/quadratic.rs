@@ -37,24 +37,40 @@ impl Quadratic {
     pub fn new(hessian: &[Vec<f64>], gradient: &[f64], constant: f64) -> Result<Self, PolicyError> {
         let d = gradient.len();
         if d == 0 {
-            return Err(PolicyError("quadratic: the gradient is empty (d_u = 0)".into()));
+            return Err(PolicyError(
+                "quadratic: the gradient is empty (d_u = 0)".into(),
+            ));
         }
         if hessian.len() != d || hessian.iter().any(|row| row.len() != d) {
             return Err(PolicyError(format!(
                 "quadratic: the Hessian must be {d} x {d} to match the gradient"
             )));
         }
-        let all = hessian.iter().flatten().chain(gradient).chain(std::iter::once(&constant));
+        let all = hessian
+            .iter()
+            .flatten()
+            .chain(gradient)
+            .chain(std::iter::once(&constant));
         if all.clone().any(|x| !x.is_finite()) {
-            return Err(PolicyError("quadratic: entries must be finite numbers".into()));
+            return Err(PolicyError(
+                "quadratic: entries must be finite numbers".into(),
+            ));
         }
         let h = DMatrix::from_fn(d, d, |i, j| 0.5 * (hessian[i][j] + hessian[j][i]));
-        Ok(Self::from_parts(h, DVector::from_column_slice(gradient), constant))
+        Ok(Self::from_parts(
+            h,
+            DVector::from_column_slice(gradient),
+            constant,
+        ))
     }
 
     /// A quadratic from nalgebra parts; `hessian` must be symmetric.
     pub fn from_parts(hessian: DMatrix<f64>, gradient: DVector<f64>, constant: f64) -> Self {
-        Self { hessian, gradient, constant }
+        Self {
+            hessian,
+            gradient,
+            constant,
+        }
     }
 
     /// The input dimension d_u.
@@ -71,12 +87,14 @@ impl Quadratic {
     pub fn value(&self, u: &[f64]) -> f64 {
         let d = self.dim();
         let mut total = self.constant;
-        for i in 0..d {
-            let mut row = 0.0;
-            for j in 0..d {
-                row += self.hessian[(i, j)] * u[j];
-            }
-            total += u[i] * (0.5 * row + self.gradient[i]);
+        for (i, &ui) in u.iter().enumerate().take(d) {
+            let row: f64 = u
+                .iter()
+                .take(d)
+                .enumerate()
+                .map(|(j, &uj)| self.hessian[(i, j)] * uj)
+                .sum();
+            total += ui * (0.5 * row + self.gradient[i]);
         }
         total
     }
@@ -136,7 +154,10 @@ fn active_set_maximum(quadratic: &Quadratic, bounds: &InputBox) -> Vec<f64> {
             let h_ff = DMatrix::from_fn(free.len(), free.len(), |a, b| h[(free[a], free[b])]);
             let rhs = DVector::from_fn(free.len(), |a, _| {
                 let i = free[a];
-                let fixed: f64 = (0..d).filter(|&j| held[j] != Held::Free).map(|j| h[(i, j)] * u[j]).sum();
+                let fixed: f64 = (0..d)
+                    .filter(|&j| held[j] != Held::Free)
+                    .map(|j| h[(i, j)] * u[j])
+                    .sum();
                 -(quadratic.gradient[i] + fixed)
             });
             let z = match (-h_ff).cholesky() {
@@ -152,17 +173,32 @@ fn active_set_maximum(quadratic: &Quadratic, bounds: &InputBox) -> Vec<f64> {
         let mut blocking = None;
         for &i in &free {
             let delta = target[i] - u[i];
-            let room = if delta > 0.0 { upper[i] - u[i] } else { lower[i] - u[i] };
+            let room = if delta > 0.0 {
+                upper[i] - u[i]
+            } else {
+                lower[i] - u[i]
+            };
             if delta != 0.0 && room / delta < step {
                 step = (room / delta).max(0.0);
-                blocking = Some((i, if delta > 0.0 { Held::Upper } else { Held::Lower }));
+                blocking = Some((
+                    i,
+                    if delta > 0.0 {
+                        Held::Upper
+                    } else {
+                        Held::Lower
+                    },
+                ));
             }
         }
         for &i in &free {
             u[i] += step * (target[i] - u[i]);
         }
         if let Some((i, side)) = blocking {
-            u[i] = if side == Held::Upper { upper[i] } else { lower[i] };
+            u[i] = if side == Held::Upper {
+                upper[i]
+            } else {
+                lower[i]
+            };
             held[i] = side;
             continue;
         }
@@ -207,13 +243,27 @@ impl Quadratic2 {
     /// Sec. 4.1: `b = (a - c) tan 2 alpha`, which rotates the level-set
     /// ellipse's axes by `alpha` (radians).
     pub fn rotated(a: f64, c: f64, alpha_rad: f64, d: f64, e: f64, f: f64) -> Self {
-        Self { a, b: (a - c) * (2.0 * alpha_rad).tan(), c, d, e, f }
+        Self {
+            a,
+            b: (a - c) * (2.0 * alpha_rad).tan(),
+            c,
+            d,
+            e,
+            f,
+        }
     }
 
     /// A quadratic by its level-set shape: the largest curvature magnitude
     /// `curvature` (> 0), the eccentricity `sqrt(1 - |l_min| / |l_max|)` in
     /// [0, 1), and the angle of the ellipse's major axis (rad).
-    pub fn from_ellipse(curvature: f64, eccentricity: f64, major_axis_rad: f64, d: f64, e: f64, f: f64) -> Self {
+    pub fn from_ellipse(
+        curvature: f64,
+        eccentricity: f64,
+        major_axis_rad: f64,
+        d: f64,
+        e: f64,
+        f: f64,
+    ) -> Self {
         let l_max = -curvature;
         let l_min = -curvature * (1.0 - eccentricity * eccentricity);
         let (s, co) = major_axis_rad.sin_cos();
@@ -221,7 +271,14 @@ impl Quadratic2 {
         let a = l_min * co * co + l_max * s * s;
         let m01 = (l_min - l_max) * s * co;
         let c = l_min * s * s + l_max * co * co;
-        Self { a, b: 2.0 * m01, c, d, e, f }
+        Self {
+            a,
+            b: 2.0 * m01,
+            c,
+            d,
+            e,
+            f,
+        }
     }
 
     /// Q at `(u1, u2)`.
@@ -307,7 +364,9 @@ mod tests {
     fn indefinite_has_no_maximum() {
         let q = Quadratic::new(&[vec![-2.0, 0.0], vec![0.0, 1.0]], &[1.0, 2.0], 0.0).unwrap();
         assert_eq!(q.concavity(), Concavity::NotConcave);
-        assert!(q.box_maximum(&InputBox::symmetric(2, 1.0).unwrap()).is_none());
+        assert!(q
+            .box_maximum(&InputBox::symmetric(2, 1.0).unwrap())
+            .is_none());
     }
 
     #[test]
@@ -329,7 +388,11 @@ mod tests {
         for &(ecc, angle) in &[(0.0, 0.0), (0.5, 0.3), (0.95, -1.2)] {
             let q = Quadratic2::from_ellipse(5.0, ecc, angle, 1.0, 2.0, 0.0);
             assert!(q.is_elliptic());
-            assert!((q.eccentricity() - ecc).abs() < 1e-9, "{ecc} vs {}", q.eccentricity());
+            assert!(
+                (q.eccentricity() - ecc).abs() < 1e-9,
+                "{ecc} vs {}",
+                q.eccentricity()
+            );
         }
     }
 

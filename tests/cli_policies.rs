@@ -6,7 +6,10 @@ use std::path::PathBuf;
 use std::process::{Command, Output};
 
 fn cafvi(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cafvi")).args(args).output().expect("cafvi runs")
+    Command::new(env!("CARGO_BIN_EXE_cafvi"))
+        .args(args)
+        .output()
+        .expect("cafvi runs")
 }
 
 fn temp_dir(name: &str) -> PathBuf {
@@ -24,7 +27,12 @@ fn quadratic(json: &str) -> Output {
 
 /// Exit status 2 and a single line on stderr.
 fn assert_refused(out: &Output) {
-    assert_eq!(out.status.code(), Some(2), "stderr: {}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(stderr.trim().lines().count(), 1, "one line, got: {stderr}");
     assert!(out.stdout.is_empty());
@@ -35,7 +43,11 @@ fn quadratic_reports_every_policy_and_the_optimum() {
     let out = quadratic(
         r#"{"problems":[{"hessian":[[-2,0.5],[0.5,-1]],"gradient":[1,-1.5],"constant":0,"lower":[-3,-3],"upper":[3,3]}]}"#,
     );
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let r = &v["results"][0];
     assert_eq!(r["concave"], true);
@@ -105,17 +117,38 @@ fn table2_json_has_the_contract_shape() {
 #[test]
 fn fig3_writes_csv_json_and_heat_maps() {
     let dir = temp_dir("fig3");
-    let out = cafvi(&["fig3", "--out", dir.to_str().unwrap(), "--c-steps", "21", "--alpha-steps", "19"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = cafvi(&[
+        "fig3",
+        "--out",
+        dir.to_str().unwrap(),
+        "--c-steps",
+        "21",
+        "--alpha-steps",
+        "19",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let csv = std::fs::read_to_string(dir.join("fig3.csv")).unwrap();
     let mut lines = csv.lines();
-    assert_eq!(lines.next(), Some("alpha_rad,c,eccentricity,manhattan,axial_sum,convex_sum"));
+    assert_eq!(
+        lines.next(),
+        Some("alpha_rad,c,eccentricity,manhattan,axial_sum,convex_sum")
+    );
     assert_eq!(lines.count(), 21 * 19);
     // Hyperbolic cells (c > 0 here, since a < 0) are empty.
     assert!(csv.lines().any(|l| l.ends_with(",,,,")));
-    let meta: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.join("fig3.json")).unwrap()).unwrap();
+    let meta: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("fig3.json")).unwrap()).unwrap();
     assert_eq!(meta["params"]["a"], -5.0);
-    for png in ["eccentricity.png", "manhattan.png", "axial_sum.png", "convex_sum.png"] {
+    for png in [
+        "eccentricity.png",
+        "manhattan.png",
+        "axial_sum.png",
+        "convex_sum.png",
+    ] {
         let bytes = std::fs::read(dir.join(png)).unwrap();
         assert_eq!(&bytes[1..4], b"PNG", "{png}");
     }
@@ -128,7 +161,10 @@ fn fig4_measures_axial_policies_up_to_the_largest_dimension() {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let rows = v["rows"].as_array().unwrap();
     let dims = |p: &str| -> Vec<u64> {
-        rows.iter().filter(|r| r["policy"] == p).map(|r| r["d_u"].as_u64().unwrap()).collect()
+        rows.iter()
+            .filter(|r| r["policy"] == p)
+            .map(|r| r["d_u"].as_u64().unwrap())
+            .collect()
     };
     assert_eq!(dims("convex-sum"), [1, 2, 4, 8]);
     assert_eq!(dims("discrete"), [1, 2], "13^3 > 2000 samples");

@@ -14,13 +14,20 @@ fn paper_grid() -> fig3::Fig3 {
 fn manhattan_min_gain_is_five() {
     let rows = table2(&paper_grid()).unwrap();
     assert_eq!(rows[0].policy, PolicyKind::Manhattan);
-    assert!((rows[0].min_dq - 5.00).abs() < 0.005, "min dQ {}", rows[0].min_dq);
+    assert!(
+        (rows[0].min_dq - 5.00).abs() < 0.005,
+        "min dQ {}",
+        rows[0].min_dq
+    );
     for row in &rows[1..] {
         assert!((row.min_dq - 3.40).abs() < 0.05, "{:?}", row);
     }
     // Manhattan and Axial Sum hit the optimum somewhere (min du = 0).
     assert!(rows[0].min_du < 1e-9 && rows[1].min_du < 1e-9);
-    assert!(rows[2].min_du > 0.01, "Convex Sum never picks u* exactly here");
+    assert!(
+        rows[2].min_du > 0.01,
+        "Convex Sum never picks u* exactly here"
+    );
 }
 
 /// Fig. 3: every gain ratio is strictly positive (admissibility, Prop. 3.4)
@@ -63,18 +70,36 @@ fn manhattan_prefers_circles_and_convex_sum_peaks_on_elongated_ellipses() {
     let mean = |v: Vec<f64>| v.iter().sum::<f64>() / v.len() as f64;
     let max = |v: Vec<f64>| v.into_iter().fold(f64::NEG_INFINITY, f64::max);
     let (round, elongated) = (0.0..0.3, 0.9..1.0);
-    assert!(mean(ratios(0, round.clone())) > mean(ratios(0, elongated.clone())), "Manhattan");
-    assert!(mean(ratios(1, round.clone())) > mean(ratios(1, elongated.clone())), "Axial Sum");
+    assert!(
+        mean(ratios(0, round.clone())) > mean(ratios(0, elongated.clone())),
+        "Manhattan"
+    );
+    assert!(
+        mean(ratios(1, round.clone())) > mean(ratios(1, elongated.clone())),
+        "Axial Sum"
+    );
     let circle = ratios(2, 0.0..1e-9);
-    assert!(circle.iter().all(|r| (r - 0.75).abs() < 1e-9), "Convex Sum on a circle: {circle:?}");
-    assert!(max(ratios(2, elongated)) > max(ratios(2, round)) + 0.1, "Convex Sum");
+    assert!(
+        circle.iter().all(|r| (r - 0.75).abs() < 1e-9),
+        "Convex Sum on a circle: {circle:?}"
+    );
+    assert!(
+        max(ratios(2, elongated)) > max(ratios(2, round)) + 0.1,
+        "Convex Sum"
+    );
 }
 
 #[test]
 fn bad_parameters_are_refused() {
-    let mut p = Fig3Params { a: f64::NAN, ..Fig3Params::default() };
+    let mut p = Fig3Params {
+        a: f64::NAN,
+        ..Fig3Params::default()
+    };
     assert!(fig3::compute(&p, |_| {}).is_err());
-    p = Fig3Params { lower: [1.0, -3.0], ..Fig3Params::default() };
+    p = Fig3Params {
+        lower: [1.0, -3.0],
+        ..Fig3Params::default()
+    };
     assert!(fig3::compute(&p, |_| {}).is_err());
     p = Fig3Params::default();
     p.x.steps = 1;

@@ -55,7 +55,8 @@ fn decide(kind: PolicyKind, params: PolicyParams, case: &Case) -> cafvi_lab::pol
 fn improvable(case: &Case) -> bool {
     let g = case.q.gradient_at(&vec![0.0; case.q.dim()]);
     (0..case.q.dim()).any(|i| {
-        (g[i] > 1e-6 && case.bounds.upper()[i] > 0.0) || (g[i] < -1e-6 && case.bounds.lower()[i] < 0.0)
+        (g[i] > 1e-6 && case.bounds.upper()[i] > 0.0)
+            || (g[i] < -1e-6 && case.bounds.lower()[i] < 0.0)
     })
 }
 
@@ -175,7 +176,10 @@ fn hoo_approaches_the_optimum_with_more_budget() {
             .map(|seed| {
                 let policy = Policy {
                     kind: PolicyKind::Hoo,
-                    params: PolicyParams { hoo_budget: Some(budget), ..PolicyParams::default() },
+                    params: PolicyParams {
+                        hoo_budget: Some(budget),
+                        ..PolicyParams::default()
+                    },
                 };
                 let mut rng = StdRng::seed_from_u64(seed);
                 q_star - policy.decide(&mut |u| q.value(u), &bounds, &mut rng).q
@@ -184,8 +188,14 @@ fn hoo_approaches_the_optimum_with_more_budget() {
             / 10.0
     };
     let (small, large) = (regret(50), regret(5000));
-    assert!(large < small, "regret {large} with 5000 samples, {small} with 50");
-    assert!(large < 1e-2 * (1.0 + q_star.abs()), "regret {large} with 5000 samples");
+    assert!(
+        large < small,
+        "regret {large} with 5000 samples, {small} with 50"
+    );
+    assert!(
+        large < 1e-2 * (1.0 + q_star.abs()),
+        "regret {large} with 5000 samples"
+    );
 }
 
 #[test]
@@ -208,18 +218,27 @@ fn hoot_samples_three_levels_of_eleven_per_axis() {
     let d = Policy::new(PolicyKind::Hoot).decide(&mut |u| q.value(u), &bounds, &mut rng);
     assert_eq!(d.samples, 3 * 121);
     // The finest level spans 6/100 per axis: within its spacing of u* = (0.5, -1.5).
-    assert!((d.u[0] - 0.5).abs() <= 0.06 / 10.0 + 1e-12 && (d.u[1] + 1.5).abs() <= 0.06 / 10.0 + 1e-12);
+    assert!(
+        (d.u[0] - 0.5).abs() <= 0.06 / 10.0 + 1e-12 && (d.u[1] + 1.5).abs() <= 0.06 / 10.0 + 1e-12
+    );
 }
 
 #[test]
 fn axial_sample_counts_are_linear_in_the_input_dimension() {
     for d_u in [1usize, 8, 64] {
-        let q = cafvi_lab::experiment::fig4::RankOneQuadratic::random(d_u, &mut StdRng::seed_from_u64(1));
+        let q = cafvi_lab::experiment::fig4::RankOneQuadratic::random(
+            d_u,
+            &mut StdRng::seed_from_u64(1),
+        );
         let bounds = InputBox::symmetric(d_u, 3.0).unwrap();
         for kind in PolicyKind::AXIAL {
             let policy = Policy::new(kind);
             let d = policy.decide(&mut |u| q.value(u), &bounds, &mut StdRng::seed_from_u64(0));
-            assert_eq!(Some(d.samples), policy.params.samples_per_decision(kind, d_u), "{kind} at {d_u}");
+            assert_eq!(
+                Some(d.samples),
+                policy.params.samples_per_decision(kind, d_u),
+                "{kind} at {d_u}"
+            );
         }
     }
 }
@@ -237,13 +256,25 @@ fn a_flat_q_chooses_zero_and_says_so() {
 #[test]
 fn bad_settings_are_refused() {
     let p = PolicyParams::default();
-    assert!(p.validate(PolicyKind::Discrete, 7).is_err(), "13^7 samples must be refused");
+    assert!(
+        p.validate(PolicyKind::Discrete, 7).is_err(),
+        "13^7 samples must be refused"
+    );
     assert!(p.validate(PolicyKind::ConvexSum, 4000).is_ok());
-    let bad = PolicyParams { axis_sample_fractions: [0.0, 0.0, 1.0], ..p.clone() };
+    let bad = PolicyParams {
+        axis_sample_fractions: [0.0, 0.0, 1.0],
+        ..p.clone()
+    };
     assert!(bad.validate(PolicyKind::Manhattan, 2).is_err());
-    let bad = PolicyParams { lambda_weights: Some(vec![0.5, 0.6]), ..p.clone() };
+    let bad = PolicyParams {
+        lambda_weights: Some(vec![0.5, 0.6]),
+        ..p.clone()
+    };
     assert!(bad.validate(PolicyKind::ConvexSum, 2).is_err());
-    let bad = PolicyParams { axis_sample_fractions: [f64::NAN, 0.0, 1.0], ..p };
+    let bad = PolicyParams {
+        axis_sample_fractions: [f64::NAN, 0.0, 1.0],
+        ..p
+    };
     assert!(bad.validate(PolicyKind::Manhattan, 2).is_err());
     assert!(InputBox::new(vec![], vec![]).is_err());
     assert!(InputBox::new(vec![1.0], vec![2.0]).is_err());

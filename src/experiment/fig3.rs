@@ -14,8 +14,11 @@ use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
 
 /// The three policies of Fig. 3, in the paper's panel order (b, c, d).
-pub const FIG3_POLICIES: [PolicyKind; 3] =
-    [PolicyKind::Manhattan, PolicyKind::AxialSum, PolicyKind::ConvexSum];
+pub const FIG3_POLICIES: [PolicyKind; 3] = [
+    PolicyKind::Manhattan,
+    PolicyKind::AxialSum,
+    PolicyKind::ConvexSum,
+];
 
 /// Which two numbers span the grid.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -88,8 +91,16 @@ impl Default for Fig3Params {
             d: 10.0,
             e: 5.0,
             f: 0.0,
-            x: GridAxis { min: -8.0, max: 8.0, steps: 201 },
-            y: GridAxis { min: -std::f64::consts::FRAC_PI_2, max: std::f64::consts::FRAC_PI_2, steps: 181 },
+            x: GridAxis {
+                min: -8.0,
+                max: 8.0,
+                steps: 201,
+            },
+            y: GridAxis {
+                min: -std::f64::consts::FRAC_PI_2,
+                max: std::f64::consts::FRAC_PI_2,
+                steps: 181,
+            },
             lower: [-3.0, -3.0],
             upper: [3.0, 3.0],
         }
@@ -101,7 +112,11 @@ impl Fig3Params {
     pub fn eccentricity_rotation() -> Self {
         Self {
             axes: Fig3Axes::EccentricityRotation,
-            x: GridAxis { min: 0.0, max: 0.99, steps: 100 },
+            x: GridAxis {
+                min: 0.0,
+                max: 0.99,
+                steps: 100,
+            },
             ..Self::default()
         }
     }
@@ -110,12 +125,16 @@ impl Fig3Params {
     pub fn validate(&self) -> Result<InputBox, PolicyError> {
         for (name, v) in [("a", self.a), ("d", self.d), ("e", self.e), ("f", self.f)] {
             if !v.is_finite() || v.abs() > 1e6 {
-                return Err(PolicyError(format!("{name} must be finite with |{name}| <= 1e6")));
+                return Err(PolicyError(format!(
+                    "{name} must be finite with |{name}| <= 1e6"
+                )));
             }
         }
         if self.axes == Fig3Axes::EccentricityRotation {
             if self.a == 0.0 {
-                return Err(PolicyError("a must not be 0 (it sets the curvature)".into()));
+                return Err(PolicyError(
+                    "a must not be 0 (it sets the curvature)".into(),
+                ));
             }
             if self.x.min < 0.0 || self.x.max >= 1.0 {
                 return Err(PolicyError("eccentricity must lie in [0, 1)".into()));
@@ -129,7 +148,9 @@ impl Fig3Params {
     /// The quadratic at grid point `(x, y)`.
     pub fn quadratic(&self, x: f64, y: f64) -> Quadratic2 {
         match self.axes {
-            Fig3Axes::CoefficientRotation => Quadratic2::rotated(self.a, x, y, self.d, self.e, self.f),
+            Fig3Axes::CoefficientRotation => {
+                Quadratic2::rotated(self.a, x, y, self.d, self.e, self.f)
+            }
             Fig3Axes::EccentricityRotation => {
                 Quadratic2::from_ellipse(self.a.abs(), x, y, self.d, self.e, self.f)
             }
@@ -180,9 +201,19 @@ fn evaluate_with(q: &Quadratic2, bounds: &InputBox, rng: &mut StdRng) -> Option<
         let dq = q.value(&u) - q0;
         let du = ((u[0] - optimum[0]).powi(2) + (u[1] - optimum[1]).powi(2)).sqrt();
         let gain_ratio = (best_gain > 1e-12 * q0.abs().max(1.0)).then(|| dq / best_gain);
-        PolicyOutcome { u, dq, du, gain_ratio }
+        PolicyOutcome {
+            u,
+            dq,
+            du,
+            gain_ratio,
+        }
     });
-    Some(Fig3Cell { quadratic: *q, eccentricity: q.eccentricity(), optimum, outcomes })
+    Some(Fig3Cell {
+        quadratic: *q,
+        eccentricity: q.eccentricity(),
+        optimum,
+        outcomes,
+    })
 }
 
 /// The whole grid: `cells[iy * x.steps + ix]`, `None` where not elliptic.
@@ -218,5 +249,8 @@ pub fn compute(params: &Fig3Params, mut progress: impl FnMut(usize)) -> Result<F
         cells.extend(row(params, &bounds, iy));
         progress(iy + 1);
     }
-    Ok(Fig3 { params: params.clone(), cells })
+    Ok(Fig3 {
+        params: params.clone(),
+        cells,
+    })
 }

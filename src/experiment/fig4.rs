@@ -31,7 +31,9 @@ impl RankOneQuadratic {
         let scale = 1.0 / (d_u as f64).sqrt();
         Self {
             curvature: (0..d_u).map(|_| rng.random_range(0.5..5.0)).collect(),
-            coupling: (0..d_u).map(|_| scale * rng.random_range(-1.0..1.0)).collect(),
+            coupling: (0..d_u)
+                .map(|_| scale * rng.random_range(-1.0..1.0))
+                .collect(),
             gradient: (0..d_u).map(|_| rng.random_range(-10.0..10.0)).collect(),
         }
     }
@@ -40,9 +42,13 @@ impl RankOneQuadratic {
     pub fn value(&self, u: &[f64]) -> f64 {
         let mut total = 0.0;
         let mut wu = 0.0;
-        for i in 0..u.len() {
-            total += u[i] * (self.gradient[i] - 0.5 * self.curvature[i] * u[i]);
-            wu += self.coupling[i] * u[i];
+        for ((&ui, &gi), (&ai, &wi)) in u
+            .iter()
+            .zip(&self.gradient)
+            .zip(self.curvature.iter().zip(&self.coupling))
+        {
+            total += ui * (gi - 0.5 * ai * ui);
+            wu += wi * ui;
         }
         total - 0.5 * wu * wu
     }
@@ -67,22 +73,34 @@ pub struct Fig4Row {
 pub fn dimensions(kind: PolicyKind, max_dim: usize, max_samples: u64) -> Vec<usize> {
     let policy = Policy::new(kind);
     let candidates: Vec<usize> = if kind.is_axial() {
-        std::iter::successors(Some(1usize), |d| d.checked_mul(2)).take_while(|&d| d <= max_dim).collect()
+        std::iter::successors(Some(1usize), |d| d.checked_mul(2))
+            .take_while(|&d| d <= max_dim)
+            .collect()
     } else {
         (1..=max_dim).collect()
     };
     candidates
         .into_iter()
-        .filter(|&d| matches!(policy.params.samples_per_decision(kind, d), Some(n) if n <= max_samples))
+        .filter(
+            |&d| matches!(policy.params.samples_per_decision(kind, d), Some(n) if n <= max_samples),
+        )
         .collect()
 }
 
 /// A Fig. 4 problem: the box `[-3, 3]^d_u` and a random quadratic.
 pub fn problem(d_u: usize, rng: &mut StdRng) -> Result<(InputBox, RankOneQuadratic), PolicyError> {
-    Ok((InputBox::symmetric(d_u, 3.0)?, RankOneQuadratic::random(d_u, rng)))
+    Ok((
+        InputBox::symmetric(d_u, 3.0)?,
+        RankOneQuadratic::random(d_u, rng),
+    ))
 }
 
 /// One decision of `kind` on `q`.
-pub fn decide(kind: PolicyKind, q: &RankOneQuadratic, bounds: &InputBox, rng: &mut StdRng) -> Decision {
+pub fn decide(
+    kind: PolicyKind,
+    q: &RankOneQuadratic,
+    bounds: &InputBox,
+    rng: &mut StdRng,
+) -> Decision {
     Policy::new(kind).decide(&mut |u| q.value(u), bounds, rng)
 }

@@ -23,9 +23,27 @@ pub struct Table2Row {
 
 /// The paper's Table 2, in [`FIG3_POLICIES`] order.
 pub const PAPER_TABLE2: [Table2Row; 3] = [
-    Table2Row { policy: PolicyKind::Manhattan, min_dq: 5.00, max_dq: 168.74, min_du: 0.00, max_du: 4.32 },
-    Table2Row { policy: PolicyKind::AxialSum, min_dq: 3.40, max_dq: 163.76, min_du: 0.00, max_du: 4.37 },
-    Table2Row { policy: PolicyKind::ConvexSum, min_dq: 3.40, max_dq: 103.42, min_du: 0.10, max_du: 4.37 },
+    Table2Row {
+        policy: PolicyKind::Manhattan,
+        min_dq: 5.00,
+        max_dq: 168.74,
+        min_du: 0.00,
+        max_du: 4.32,
+    },
+    Table2Row {
+        policy: PolicyKind::AxialSum,
+        min_dq: 3.40,
+        max_dq: 163.76,
+        min_du: 0.00,
+        max_du: 4.37,
+    },
+    Table2Row {
+        policy: PolicyKind::ConvexSum,
+        min_dq: 3.40,
+        max_dq: 103.42,
+        min_du: 0.10,
+        max_du: 4.37,
+    },
 ];
 
 /// Table 2 over the elliptic cells of `fig3`; `None` if no cell is elliptic.
@@ -35,8 +53,12 @@ pub fn table2(fig3: &Fig3) -> Option<[Table2Row; 3]> {
         return None;
     }
     Some(std::array::from_fn(|k| {
-        let (mut min_dq, mut max_dq, mut min_du, mut max_du) =
-            (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+        let (mut min_dq, mut max_dq, mut min_du, mut max_du) = (
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        );
         for cell in &cells {
             let o = cell.outcomes[k];
             min_dq = min_dq.min(o.dq);
@@ -44,6 +66,12 @@ pub fn table2(fig3: &Fig3) -> Option<[Table2Row; 3]> {
             min_du = min_du.min(o.du);
             max_du = max_du.max(o.du);
         }
-        Table2Row { policy: FIG3_POLICIES[k], min_dq, max_dq, min_du, max_du }
+        Table2Row {
+            policy: FIG3_POLICIES[k],
+            min_dq,
+            max_dq,
+            min_du,
+            max_du,
+        }
     }))
 }

@@ -97,7 +97,11 @@ pub fn axial_sum(
 ) -> AxialChoice {
     let (maxima, flat) = axis_maxima_through_origin(q, bounds, params);
     let d_u = bounds.dim();
-    let convex: Vec<f64> = maxima.iter().enumerate().map(|(i, m)| params.lambda(i, d_u) * m).collect();
+    let convex: Vec<f64> = maxima
+        .iter()
+        .enumerate()
+        .map(|(i, m)| params.lambda(i, d_u) * m)
+        .collect();
     let q_convex = q(&convex);
     let q_sum = q(&maxima);
     if q_convex >= q_sum || q_sum.is_nan() {

@@ -48,7 +48,11 @@ fn best_on_grid(
 }
 
 /// The Discrete greedy policy: brute force over `points^d_u` grid inputs.
-pub fn discrete(q: &mut dyn FnMut(&[f64]) -> f64, bounds: &InputBox, points: usize) -> (Vec<f64>, f64) {
+pub fn discrete(
+    q: &mut dyn FnMut(&[f64]) -> f64,
+    bounds: &InputBox,
+    points: usize,
+) -> (Vec<f64>, f64) {
     best_on_grid(q, bounds.lower(), bounds.upper(), points)
 }
 

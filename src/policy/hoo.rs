@@ -27,7 +27,13 @@ struct Node {
 
 impl Node {
     fn new(depth: usize) -> Self {
-        Self { depth, count: 0, sum: 0.0, b: f64::INFINITY, children: None }
+        Self {
+            depth,
+            count: 0,
+            sum: 0.0,
+            b: f64::INFINITY,
+            children: None,
+        }
     }
 
     fn mean(&self) -> f64 {
@@ -46,7 +52,11 @@ impl Tree {
     fn new(bounds: &InputBox) -> Self {
         let mut cells = bounds.lower().to_vec();
         cells.extend_from_slice(bounds.upper());
-        Self { nodes: vec![Node::new(0)], cells, d: bounds.dim() }
+        Self {
+            nodes: vec![Node::new(0)],
+            cells,
+            d: bounds.dim(),
+        }
     }
 
     fn cell(&self, node: usize) -> (&[f64], &[f64]) {
@@ -106,7 +116,11 @@ pub fn hoo(
                 None => tree.expand(node),
             };
             let (ba, bb) = (tree.nodes[a].b, tree.nodes[b].b);
-            node = if ba > bb || (ba == bb && rng.random::<bool>()) { a } else { b };
+            node = if ba > bb || (ba == bb && rng.random::<bool>()) {
+                a
+            } else {
+                b
+            };
             path.push(node);
         }
         let (lo, hi) = tree.cell(node);
@@ -114,7 +128,11 @@ pub fn hoo(
             u[i] = lo[i] + (hi[i] - lo[i]) * rng.random::<f64>();
         }
         let value = q(&u);
-        let value = if value.is_finite() { value } else { f64::MIN / 4.0 };
+        let value = if value.is_finite() {
+            value
+        } else {
+            f64::MIN / 4.0
+        };
         q_min = q_min.min(value);
         q_max = q_max.max(value);
         for &n in &path {

@@ -64,7 +64,9 @@ impl InputBox {
         }
         for (i, (&l, &u)) in lower.iter().zip(&upper).enumerate() {
             if !l.is_finite() || !u.is_finite() {
-                return Err(PolicyError(format!("input box: axis {i} has a non-finite bound")));
+                return Err(PolicyError(format!(
+                    "input box: axis {i} has a non-finite bound"
+                )));
             }
             if l >= u {
                 return Err(PolicyError(format!(
@@ -103,7 +105,9 @@ impl InputBox {
     /// Whether `u` lies in the box.
     pub fn contains(&self, u: &[f64]) -> bool {
         u.len() == self.dim()
-            && u.iter().zip(self.lower.iter().zip(&self.upper)).all(|(&x, (&l, &h))| l <= x && x <= h)
+            && u.iter()
+                .zip(self.lower.iter().zip(&self.upper))
+                .all(|(&x, (&l, &h))| l <= x && x <= h)
     }
 }
 
@@ -273,11 +277,17 @@ impl PolicyParams {
     /// Checks these settings for a policy at input dimension `d_u`.
     pub fn validate(&self, kind: PolicyKind, d_u: usize) -> Result<(), PolicyError> {
         let f = self.axis_sample_fractions;
-        if f.iter().any(|s| !s.is_finite() || !(-1.0..=1.0).contains(s)) {
-            return Err(PolicyError("axis sample fractions must lie in [-1, 1]".into()));
+        if f.iter()
+            .any(|s| !s.is_finite() || !(-1.0..=1.0).contains(s))
+        {
+            return Err(PolicyError(
+                "axis sample fractions must lie in [-1, 1]".into(),
+            ));
         }
         if f[0] == f[1] || f[1] == f[2] || f[0] == f[2] {
-            return Err(PolicyError("axis sample fractions must be three distinct points".into()));
+            return Err(PolicyError(
+                "axis sample fractions must be three distinct points".into(),
+            ));
         }
         if let Some(w) = &self.lambda_weights {
             if w.len() != d_u {
@@ -291,7 +301,9 @@ impl PolicyParams {
             }
             let sum: f64 = w.iter().sum();
             if (sum - 1.0).abs() > 1e-9 {
-                return Err(PolicyError(format!("lambda weights must sum to 1 (they sum to {sum})")));
+                return Err(PolicyError(format!(
+                    "lambda weights must sum to 1 (they sum to {sum})"
+                )));
             }
         }
         if self.discrete_points < 2 || self.hoot_points < 2 {
@@ -301,7 +313,9 @@ impl PolicyParams {
             return Err(PolicyError("HOOT needs at least one level".into()));
         }
         if self.hoo_budget == Some(0) {
-            return Err(PolicyError("HOO needs a budget of at least 1 sample".into()));
+            return Err(PolicyError(
+                "HOO needs a budget of at least 1 sample".into(),
+            ));
         }
         match self.samples_per_decision(kind, d_u) {
             Some(n) if n <= MAX_SAMPLES_PER_DECISION => Ok(()),
@@ -325,7 +339,9 @@ impl PolicyParams {
     /// `upper = 0`), the axis is sampled at its ends and midpoint instead;
     /// by consistency the choice is the same.
     pub fn axis_points(&self, lower: f64, upper: f64) -> [f64; 3] {
-        let t = self.axis_sample_fractions.map(|s| if s < 0.0 { -s * lower } else { s * upper });
+        let t = self
+            .axis_sample_fractions
+            .map(|s| if s < 0.0 { -s * lower } else { s * upper });
         if t[0] == t[1] || t[1] == t[2] || t[0] == t[2] {
             [lower, 0.5 * (lower + upper), upper]
         } else {
@@ -360,7 +376,10 @@ pub struct Policy {
 impl Policy {
     /// A policy with the paper's settings.
     pub fn new(kind: PolicyKind) -> Self {
-        Self { kind, params: PolicyParams::default() }
+        Self {
+            kind,
+            params: PolicyParams::default(),
+        }
     }
 
     /// Chooses an input in `bounds` from samples of `q` alone.
@@ -399,6 +418,11 @@ impl Policy {
                 (u, q, 0)
             }
         };
-        Decision { u, q: q_u, samples, axes_without_maximum }
+        Decision {
+            u,
+            q: q_u,
+            samples,
+            axes_without_maximum,
+        }
     }
 }

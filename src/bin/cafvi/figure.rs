@@ -14,7 +14,11 @@ struct Canvas {
 
 impl Canvas {
     fn new(width: usize, height: usize) -> Self {
-        Self { width, height, pixels: vec![255; width * height * 3] }
+        Self {
+            width,
+            height,
+            pixels: vec![255; width * height * 3],
+        }
     }
 
     fn set(&mut self, x: usize, y: usize, rgb: [u8; 3]) {
@@ -101,11 +105,19 @@ pub fn write_heat_map(map: &HeatMap, path: &Path) -> Result<(), String> {
         let x = LEFT + (f * (pw - 1) as f64) as usize;
         canvas.rect(x, TOP + ph, 1, 5, black);
         let label = tick(map.x_range.0 + f * (map.x_range.1 - map.x_range.0));
-        canvas.text(x.saturating_sub(Canvas::text_width(&label) / 2), TOP + ph + 8, &label);
+        canvas.text(
+            x.saturating_sub(Canvas::text_width(&label) / 2),
+            TOP + ph + 8,
+            &label,
+        );
         let y = TOP + ph - 1 - (f * (ph - 1) as f64) as usize;
         canvas.rect(LEFT - 5, y, 5, 1, black);
         let label = tick(map.y_range.0 + f * (map.y_range.1 - map.y_range.0));
-        canvas.text(LEFT - 8 - Canvas::text_width(&label), y.saturating_sub(4), &label);
+        canvas.text(
+            LEFT - 8 - Canvas::text_width(&label),
+            y.saturating_sub(4),
+            &label,
+        );
     }
     let x_label_at = LEFT + pw / 2 - Canvas::text_width(map.x_label) / 2;
     canvas.text(x_label_at, TOP + ph + 28, map.x_label);
@@ -124,11 +136,19 @@ pub fn write_heat_map(map: &HeatMap, path: &Path) -> Result<(), String> {
         canvas.text(bar_x + 26, y.saturating_sub(4), &format!("{t:.2}"));
     }
     let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut encoder = png::Encoder::new(std::io::BufWriter::new(file), canvas.width as u32, canvas.height as u32);
+    let mut encoder = png::Encoder::new(
+        std::io::BufWriter::new(file),
+        canvas.width as u32,
+        canvas.height as u32,
+    );
     encoder.set_color(png::ColorType::Rgb);
     encoder.set_depth(png::BitDepth::Eight);
-    let mut writer = encoder.write_header().map_err(|e| format!("{}: {e}", path.display()))?;
-    writer.write_image_data(&canvas.pixels).map_err(|e| format!("{}: {e}", path.display()))
+    let mut writer = encoder
+        .write_header()
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    writer
+        .write_image_data(&canvas.pixels)
+        .map_err(|e| format!("{}: {e}", path.display()))
 }
 
 /// A short tick label.

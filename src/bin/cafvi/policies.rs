@@ -49,11 +49,16 @@ struct ProblemJson {
 /// `cafvi quadratic`: every policy's pick, Q there and its gain ratio.
 pub fn quadratic(args: QuadraticArgs) -> Result<(), CliError> {
     let name = args.input.display().to_string();
-    let size = std::fs::metadata(&args.input).map_err(|e| CliError::Input(format!("{name}: {e}")))?.len();
+    let size = std::fs::metadata(&args.input)
+        .map_err(|e| CliError::Input(format!("{name}: {e}")))?
+        .len();
     if size > MAX_INPUT_BYTES {
-        return Err(CliError::Input(format!("{name}: larger than {MAX_INPUT_BYTES} bytes")));
+        return Err(CliError::Input(format!(
+            "{name}: larger than {MAX_INPUT_BYTES} bytes"
+        )));
     }
-    let text = std::fs::read_to_string(&args.input).map_err(|e| CliError::Input(format!("{name}: {e}")))?;
+    let text = std::fs::read_to_string(&args.input)
+        .map_err(|e| CliError::Input(format!("{name}: {e}")))?;
     let file: ProblemsFile =
         serde_json::from_str(&text).map_err(|e| CliError::Input(format!("{name}: {e}")))?;
     let mut rng = StdRng::seed_from_u64(args.seed);
@@ -94,7 +99,11 @@ fn quadratic_result(q: &Quadratic, bounds: &InputBox, rng: &mut StdRng) -> Value
         match policy.params.samples_per_decision(kind, q.dim()) {
             Some(n) if n <= MAX_BASELINE_SAMPLES => {}
             _ => {
-                skipped.push(format!("{}: more than {MAX_BASELINE_SAMPLES} samples at d_u = {}", kind.key(), q.dim()));
+                skipped.push(format!(
+                    "{}: more than {MAX_BASELINE_SAMPLES} samples at d_u = {}",
+                    kind.key(),
+                    q.dim()
+                ));
                 continue;
             }
         }
@@ -153,7 +162,11 @@ impl GridArgs {
     fn params(&self, axes: Fig3Axes) -> Fig3Params {
         let base = match axes {
             Fig3Axes::CoefficientRotation => Fig3Params {
-                x: GridAxis { min: self.c_min, max: self.c_max, steps: self.c_steps },
+                x: GridAxis {
+                    min: self.c_min,
+                    max: self.c_max,
+                    steps: self.c_steps,
+                },
                 ..Fig3Params::default()
             },
             Fig3Axes::EccentricityRotation => Fig3Params::eccentricity_rotation(),
@@ -163,7 +176,10 @@ impl GridArgs {
             d: self.d,
             e: self.e,
             f: self.f,
-            y: GridAxis { steps: self.alpha_steps, ..base.y },
+            y: GridAxis {
+                steps: self.alpha_steps,
+                ..base.y
+            },
             lower: [-self.bound; 2],
             upper: [self.bound; 2],
             ..base
@@ -192,10 +208,14 @@ pub struct Table2Args {
 pub fn table2(args: Table2Args) -> Result<(), CliError> {
     let params = args.grid.params(Fig3Axes::CoefficientRotation);
     let grid = compute_grid(&params)?;
-    let rows = table2::table2(&grid)
-        .ok_or_else(|| CliError::Input("no quadratic of the grid is an elliptic paraboloid".into()))?;
+    let rows = table2::table2(&grid).ok_or_else(|| {
+        CliError::Input("no quadratic of the grid is an elliptic paraboloid".into())
+    })?;
     let elliptic = grid.cells.iter().flatten().count();
-    eprintln!("cafvi table2: {elliptic} elliptic quadratics of {}", grid.cells.len());
+    eprintln!(
+        "cafvi table2: {elliptic} elliptic quadratics of {}",
+        grid.cells.len()
+    );
     if args.json {
         let rows: Vec<Value> = rows
             .iter()
@@ -206,11 +226,22 @@ pub fn table2(args: Table2Args) -> Result<(), CliError> {
             .collect();
         return print_json(&json!({ "rows": rows, "elliptic_cells": elliptic }));
     }
-    println!("{:<12} {:>9} {:>9} {:>9} {:>9}   paper: {:>7} {:>7} {:>5} {:>5}", "method", "min dQ", "max dQ", "min du", "max du", "min dQ", "max dQ", "min du", "max du");
+    println!(
+        "{:<12} {:>9} {:>9} {:>9} {:>9}   paper: {:>7} {:>7} {:>5} {:>5}",
+        "method", "min dQ", "max dQ", "min du", "max du", "min dQ", "max dQ", "min du", "max du"
+    );
     for (r, p) in rows.iter().zip(table2::PAPER_TABLE2.iter()) {
         println!(
             "{:<12} {:>9.2} {:>9.2} {:>9.2} {:>9.2}   paper: {:>7.2} {:>7.2} {:>5.2} {:>5.2}",
-            r.policy.label(), r.min_dq, r.max_dq, r.min_du, r.max_du, p.min_dq, p.max_dq, p.min_du, p.max_du
+            r.policy.label(),
+            r.min_dq,
+            r.max_dq,
+            r.min_du,
+            r.max_du,
+            p.min_dq,
+            p.max_dq,
+            p.min_du,
+            p.max_du
         );
     }
     Ok(())
@@ -296,8 +327,18 @@ pub fn fig3(args: Fig3Args) -> Result<(), CliError> {
     });
     let meta = serde_json::to_string_pretty(&meta).map_err(|e| CliError::Run(e.to_string()))?;
     write("fig3.json", &meta)?;
-    let titles = ["(a) eccentricity", "(b) Manhattan gain ratio", "(c) Axial Sum gain ratio", "(d) Convex Sum gain ratio"];
-    let files = ["eccentricity.png", "manhattan.png", "axial_sum.png", "convex_sum.png"];
+    let titles = [
+        "(a) eccentricity",
+        "(b) Manhattan gain ratio",
+        "(c) Axial Sum gain ratio",
+        "(d) Convex Sum gain ratio",
+    ];
+    let files = [
+        "eccentricity.png",
+        "manhattan.png",
+        "axial_sum.png",
+        "convex_sum.png",
+    ];
     let (x_label, y_label) = match axes {
         Fig3Axes::CoefficientRotation => ("c", "alpha (deg)"),
         Fig3Axes::EccentricityRotation => ("eccentricity", "major axis (deg)"),
@@ -316,7 +357,10 @@ pub fn fig3(args: Fig3Args) -> Result<(), CliError> {
         write_heat_map(&map, &out.join(file)).map_err(CliError::Run)?;
     }
     let elliptic = grid.cells.iter().flatten().count();
-    eprintln!("cafvi fig3: {nx} x {ny} grid, {elliptic} elliptic, written to {}", out.display());
+    eprintln!(
+        "cafvi fig3: {nx} x {ny} grid, {elliptic} elliptic, written to {}",
+        out.display()
+    );
     Ok(())
 }
 
@@ -338,7 +382,9 @@ pub struct Fig4Args {
 
 /// Median time of one decision of `kind` at `d_u`, over a few batches.
 fn time_decision(kind: PolicyKind, d_u: usize, rng: &mut StdRng) -> Result<(f64, u64), CliError> {
-    let problems: Vec<_> = (0..8).map(|_| fig4::problem(d_u, rng)).collect::<Result<_, _>>()?;
+    let problems: Vec<_> = (0..8)
+        .map(|_| fig4::problem(d_u, rng))
+        .collect::<Result<_, _>>()?;
     let mut per_decision = Vec::new();
     let mut samples = 0;
     for _ in 0..5 {
@@ -372,17 +418,30 @@ pub fn fig4(args: Fig4Args) -> Result<(), CliError> {
     let mut rng = StdRng::seed_from_u64(args.seed);
     let plan: Vec<(PolicyKind, usize)> = PolicyKind::PAPER
         .into_iter()
-        .flat_map(|k| fig4::dimensions(k, args.max_dim, args.max_samples).into_iter().map(move |d| (k, d)))
+        .flat_map(|k| {
+            fig4::dimensions(k, args.max_dim, args.max_samples)
+                .into_iter()
+                .map(move |d| (k, d))
+        })
         .collect();
     let bar = progress(plan.len() as u64, "fig4");
     let mut rows = Vec::with_capacity(plan.len());
     for (kind, d_u) in plan {
         let (time, samples) = time_decision(kind, d_u, &mut rng)?;
-        rows.push(fig4::Fig4Row { policy: kind, d_u, decision_time_s: time, samples });
+        rows.push(fig4::Fig4Row {
+            policy: kind,
+            d_u,
+            decision_time_s: time,
+            samples,
+        });
         bar.inc(1);
     }
     bar.finish_and_clear();
-    eprintln!("cafvi fig4: {} measurements, d_u up to {}", rows.len(), args.max_dim);
+    eprintln!(
+        "cafvi fig4: {} measurements, d_u up to {}",
+        rows.len(),
+        args.max_dim
+    );
     if args.json {
         let rows: Vec<Value> = rows
             .iter()
@@ -392,10 +451,20 @@ pub fn fig4(args: Fig4Args) -> Result<(), CliError> {
     }
     // Each sample reads a d_u-dimensional input, so the time per sample and
     // dimension is the flat line: the policy's own overhead per sample.
-    println!("{:<12} {:>5} {:>14} {:>10} {:>22}", "method", "d_u", "decision (us)", "samples", "ns / (sample * d_u)");
+    println!(
+        "{:<12} {:>5} {:>14} {:>10} {:>22}",
+        "method", "d_u", "decision (us)", "samples", "ns / (sample * d_u)"
+    );
     for r in rows {
         let per = r.decision_time_s * 1e9 / (r.samples as f64 * r.d_u as f64);
-        println!("{:<12} {:>5} {:>14.3} {:>10} {:>22.2}", r.policy.label(), r.d_u, r.decision_time_s * 1e6, r.samples, per);
+        println!(
+            "{:<12} {:>5} {:>14.3} {:>10} {:>22.2}",
+            r.policy.label(),
+            r.d_u,
+            r.decision_time_s * 1e6,
+            r.samples,
+            per
+        );
     }
     Ok(())
 }
