@@ -195,19 +195,25 @@ fn evaluate_with(q: &Quadratic2, bounds: &InputBox, rng: &mut StdRng) -> Option<
     let optimum = q.box_maximum(bounds)?;
     let q0 = q.value(&[0.0, 0.0]);
     let best_gain = q.value(&optimum) - q0;
-    let outcomes = FIG3_POLICIES.map(|kind| {
+    let mut outcomes = [PolicyOutcome {
+        u: [0.0; 2],
+        dq: 0.0,
+        du: 0.0,
+        gain_ratio: None,
+    }; 3];
+    for (outcome, kind) in outcomes.iter_mut().zip(FIG3_POLICIES) {
         let decision = Policy::new(kind).decide(&mut |u| q.value(u), bounds, rng);
         let u = [decision.u[0], decision.u[1]];
-        let dq = q.value(&u) - q0;
+        let dq = decision.q - q0;
         let du = ((u[0] - optimum[0]).powi(2) + (u[1] - optimum[1]).powi(2)).sqrt();
         let gain_ratio = (best_gain > 1e-12 * q0.abs().max(1.0)).then(|| dq / best_gain);
-        PolicyOutcome {
+        *outcome = PolicyOutcome {
             u,
             dq,
             du,
             gain_ratio,
-        }
-    });
+        };
+    }
     Some(Fig3Cell {
         quadratic: *q,
         eccentricity: q.eccentricity(),
@@ -232,13 +238,21 @@ impl Fig3 {
     }
 }
 
-/// Computes one row (fixed `iy`) of the grid.
-pub fn row(params: &Fig3Params, bounds: &InputBox, iy: usize) -> Vec<Option<Fig3Cell>> {
+/// The cells of one row (fixed `iy`) of the grid, left to right.
+fn row_cells<'a>(
+    params: &'a Fig3Params,
+    bounds: &'a InputBox,
+    iy: usize,
+) -> impl Iterator<Item = Option<Fig3Cell>> + 'a {
     let y = params.y.value(iy);
     let mut rng = StdRng::seed_from_u64(0);
     (0..params.x.steps)
-        .map(|ix| evaluate_with(&params.quadratic(params.x.value(ix), y), bounds, &mut rng))
-        .collect()
+        .map(move |ix| evaluate_with(&params.quadratic(params.x.value(ix), y), bounds, &mut rng))
+}
+
+/// Computes one row (fixed `iy`) of the grid.
+pub fn row(params: &Fig3Params, bounds: &InputBox, iy: usize) -> Vec<Option<Fig3Cell>> {
+    row_cells(params, bounds, iy).collect()
 }
 
 /// Computes the grid, calling `progress(rows_done)` after each row.
@@ -246,7 +260,7 @@ pub fn compute(params: &Fig3Params, mut progress: impl FnMut(usize)) -> Result<F
     let bounds = params.validate()?;
     let mut cells = Vec::with_capacity(params.x.steps * params.y.steps);
     for iy in 0..params.y.steps {
-        cells.extend(row(params, &bounds, iy));
+        cells.extend(row_cells(params, &bounds, iy));
         progress(iy + 1);
     }
     Ok(Fig3 {

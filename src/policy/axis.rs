@@ -49,12 +49,16 @@ pub fn axis_maximum(t: [f64; 3], q: [f64; 3], lower: f64, upper: f64) -> AxisMax
     // Eq. (12), numerator and denominator exactly as printed.
     let numerator = q1 * (t2 * t2 - t3 * t3) + q2 * (t3 * t3 - t1 * t1) + q3 * (t1 * t1 - t2 * t2);
     let denominator = 2.0 * (q1 * (t2 - t3) + q2 * (t3 - t1) + q3 * (t1 - t2));
-    // Leading coefficient of the interpolating parabola (second divided difference).
-    let leading =
-        q1 / ((t1 - t2) * (t1 - t3)) + q2 / ((t2 - t1) * (t2 - t3)) + q3 / ((t3 - t1) * (t3 - t2));
+    // The interpolating parabola's leading coefficient (its second divided
+    // difference) is -denominator / (2 (t1 - t2)(t2 - t3)(t3 - t1)).
+    let spacing = (t1 - t2) * (t2 - t3) * (t3 - t1);
+    let leading = -denominator / (2.0 * spacing);
     let span = (t1 - t2).abs().max((t2 - t3).abs()).max((t1 - t3).abs());
-    let scale = q1.abs().max(q2.abs()).max(q3.abs()) / (span * span);
-    if !leading.is_finite() || leading >= -FLAT_TOLERANCE * scale || denominator == 0.0 {
+    let q_scale = q1.abs().max(q2.abs()).max(q3.abs());
+    if !leading.is_finite()
+        || leading * span * span >= -FLAT_TOLERANCE * q_scale
+        || denominator == 0.0
+    {
         return AxisMaximum::NoMaximum;
     }
     let vertex = numerator / denominator;
