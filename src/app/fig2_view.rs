@@ -6,7 +6,7 @@
 use super::palette::{policy_color, policy_label_ui, reference_color};
 use crate::experiment::fig3::{Fig3Cell, FIG3_POLICIES};
 use crate::policy::{InputBox, Policy};
-use egui_plot::{Legend, Line, LineStyle, MarkerShape, Plot, PlotPoints, Points};
+use egui_plot::{Line, LineStyle, MarkerShape, Plot, PlotPoints, Points};
 use rand::rngs::StdRng;
 use rand::SeedableRng;
 
@@ -19,7 +19,8 @@ const ELLIPSE_POINTS: usize = 240;
 pub struct Fig2Data {
     /// The cell's quadratic and the policies' results.
     pub cell: Fig3Cell,
-    /// Grid values of the cell, as shown to a person: `(x, y)`.
+    /// Which quadratic of the grid it is, in words (its grid values and
+    /// eccentricity).
     pub where_label: String,
     lower: [f64; 2],
     upper: [f64; 2],
@@ -33,7 +34,7 @@ pub struct Fig2Data {
 
 impl Fig2Data {
     /// Computes the view for `cell` over `bounds` (a two-input box).
-    /// `where_label` says which grid point it is.
+    /// `where_label` says which quadratic of the grid it is.
     pub fn new(cell: &Fig3Cell, bounds: &InputBox, where_label: String) -> Self {
         let lower = [bounds.lower()[0], bounds.lower()[1]];
         let upper = [bounds.upper()[0], bounds.upper()[1]];
@@ -114,7 +115,6 @@ impl Fig2Data {
             .include_y(hi[1] + margin)
             .x_axis_label("u1")
             .y_axis_label("u2")
-            .legend(Legend::default().position(egui_plot::Corner::RightTop))
             .show(ui, |plot| {
                 for piece in &self.levels {
                     plot.line(
@@ -179,10 +179,7 @@ impl Fig2Data {
             "Q(u) = {:.2} u1² {:+.2} u1 u2 {:+.2} u2² {:+.2} u1 {:+.2} u2 {:+.2}",
             q.a, q.b, q.c, q.d, q.e, q.f
         ));
-        ui.label(format!(
-            "{}, eccentricity {:.3}",
-            self.where_label, self.cell.eccentricity
-        ));
+        ui.label(&self.where_label);
         let o = self.cell.optimum;
         ui.label(format!(
             "u* = ({:.3}, {:.3}), Q(u*) - Q(0) = {:.3}",

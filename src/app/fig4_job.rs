@@ -61,6 +61,12 @@ impl Measurement {
             _ => None,
         }
     }
+
+    /// The time of one decision over its samples and d_u (s), as the last
+    /// column of `cafvi fig4`: flat where the time is linear in the samples.
+    pub fn time_per_sample_and_dim_s(&self) -> Option<f64> {
+        Some(self.time_s()? / (self.samples? as f64 * self.d_u as f64))
+    }
 }
 
 /// What is measured.
@@ -148,15 +154,17 @@ impl Fig4Job {
     }
 
     /// The time one decision of `kind` at `d_u` should take, from the last
-    /// measured dimension of the same policy, scaled by the sample count.
+    /// measured dimension of the same policy: its time per sample and
+    /// dimension (each sample reads a d_u-long input) times this one's
+    /// samples and d_u.
     fn predicted_s(&self, index: usize) -> Option<f64> {
         let m = &self.measurements[index];
-        let samples = m.samples? as f64;
+        let work = m.samples? as f64 * m.d_u as f64;
         self.measurements[..index]
             .iter()
             .rev()
             .filter(|p| p.kind == m.kind)
-            .find_map(|p| Some(p.time_s()? / p.samples? as f64 * samples))
+            .find_map(|p| Some(p.time_per_sample_and_dim_s()? * work))
     }
 
     /// Measures for about the frame budget (at least one batch); returns
@@ -188,7 +196,7 @@ impl Fig4Job {
             } else {
                 self.predicted_s(index).filter(|&t| t > budget_s).map(|t| {
                     format!(
-                        "one decision would take about {:.0} ms, over the {:.0} ms frame budget",
+                        "one decision: about {:.0} ms, over the {:.0} ms frame budget",
                         t * 1e3,
                         budget_s * 1e3
                     )

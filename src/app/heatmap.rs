@@ -35,14 +35,28 @@ pub fn grid_image(nx: usize, ny: usize, value: impl Fn(usize, usize) -> Option<f
 /// Up to about `count` round tick values (steps of 1, 2 or 5 times a power
 /// of ten) within `[min, max]`.
 pub fn nice_ticks(min: f64, max: f64, count: usize) -> Vec<f64> {
+    ticks_with_steps(min, max, count, false)
+}
+
+/// Like [`nice_ticks`], for angles in degrees: steps of 15, 30, 45 or 90
+/// degrees where the range allows.
+pub fn degree_ticks(min: f64, max: f64, count: usize) -> Vec<f64> {
+    ticks_with_steps(min, max, count, true)
+}
+
+fn ticks_with_steps(min: f64, max: f64, count: usize, degrees: bool) -> Vec<f64> {
     if !(min.is_finite() && max.is_finite()) || max <= min || count == 0 {
         return Vec::new();
     }
     let rough = (max - min) / count as f64;
     let power = 10f64.powf(rough.log10().floor());
-    let step = [1.0, 2.0, 5.0, 10.0]
+    let steps: Vec<f64> = if degrees && (10.0..=90.0).contains(&rough) {
+        vec![15.0, 30.0, 45.0, 90.0]
+    } else {
+        [1.0, 2.0, 5.0, 10.0].iter().map(|m| m * power).collect()
+    };
+    let step = steps
         .into_iter()
-        .map(|m| m * power)
         .find(|&s| s >= rough)
         .unwrap_or(10.0 * power);
     let first = (min / step).ceil() as i64;
@@ -86,6 +100,8 @@ pub struct HeatMap<'a> {
     pub x_label: &'a str,
     /// The y axis label, with its unit.
     pub y_label: &'a str,
+    /// Whether y is an angle in degrees (ticks at multiples of 15 degrees).
+    pub y_degrees: bool,
     /// A cell to outline (the one shown in the Fig. 2 view).
     pub marked: Option<[usize; 2]>,
     /// The accessible name of the map's picture (also how tests find it).
@@ -213,11 +229,12 @@ impl HeatMap<'_> {
             small.clone(),
             text_color,
         );
-        let y_ticks = nice_ticks(
-            self.y_range[0],
-            self.y_range[1],
-            (plot.height() / 30.0).max(2.0) as usize,
-        );
+        let y_count = (plot.height() / 28.0).max(2.0) as usize;
+        let y_ticks = if self.y_degrees {
+            degree_ticks(self.y_range[0], self.y_range[1], y_count)
+        } else {
+            nice_ticks(self.y_range[0], self.y_range[1], y_count)
+        };
         let y_step = y_ticks
             .get(1)
             .zip(y_ticks.first())
@@ -359,6 +376,10 @@ mod tests {
         for (t, want) in ticks.iter().zip([0.0, 0.2, 0.4, 0.6, 0.8]) {
             assert!((t - want).abs() < 1e-12, "{ticks:?}");
         }
+        assert_eq!(
+            degree_ticks(-90.0, 90.0, 6),
+            vec![-90.0, -60.0, -30.0, 0.0, 30.0, 60.0, 90.0]
+        );
         assert!(nice_ticks(1.0, 1.0, 4).is_empty());
         assert!(nice_ticks(f64::NAN, 1.0, 4).is_empty());
     }

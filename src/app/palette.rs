@@ -33,6 +33,21 @@ pub fn policy_color(kind: PolicyKind) -> Color32 {
     }
 }
 
+/// A policy's marker in plots: with [`policy_color`], so that the two
+/// warm colours (Manhattan's vermillion, Discrete's orange) are told apart
+/// by shape as well.
+pub fn policy_marker(kind: PolicyKind) -> egui_plot::MarkerShape {
+    use egui_plot::MarkerShape;
+    match kind {
+        PolicyKind::Manhattan => MarkerShape::Circle,
+        PolicyKind::AxialSum => MarkerShape::Square,
+        PolicyKind::ConvexSum => MarkerShape::Diamond,
+        PolicyKind::Discrete => MarkerShape::Cross,
+        PolicyKind::Hoot => MarkerShape::Up,
+        PolicyKind::Hoo => MarkerShape::Asterisk,
+    }
+}
+
 /// The colour of the exact optimum `u*` and of other reference marks: the
 /// strongest text colour of the current theme (black on light, white on
 /// dark), so it is never mistaken for a policy.

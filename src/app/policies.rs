@@ -91,6 +91,21 @@ impl Shown {
         })
     }
 
+    /// The Fig. 2 view's caption: the grid values, and the eccentricity
+    /// where it is not one of them.
+    fn fig2_label(&self, at: [usize; 2], cell: &Fig3Cell) -> String {
+        match self.grid.params.axes {
+            Fig3Axes::CoefficientRotation => {
+                format!(
+                    "{}, eccentricity {:.3}",
+                    self.where_label(at),
+                    cell.eccentricity
+                )
+            }
+            Fig3Axes::EccentricityRotation => self.where_label(at),
+        }
+    }
+
     fn where_label(&self, [ix, iy]: [usize; 2]) -> String {
         let p = &self.grid.params;
         where_label(p.axes, p.x.value(ix), p.y.value(iy))
@@ -194,7 +209,7 @@ impl PoliciesPanel {
         };
         let bar_width = 80.0;
         let width = ((ui.available_width() - bar_width) / 2.0 - 8.0).max(160.0);
-        let size = Vec2::new(width, (width * 0.55).clamp(150.0, 260.0));
+        let size = Vec2::new(width, (width * 0.42).clamp(140.0, 200.0));
         let mut hovered = None;
         let mut clicked = None;
         for row in 0..2 {
@@ -208,6 +223,7 @@ impl PoliciesPanel {
                         y_range: [p.y.min.to_degrees(), p.y.max.to_degrees()],
                         x_label,
                         y_label,
+                        y_degrees: true,
                         marked,
                         accessible_name: map_name(k),
                     };
@@ -248,7 +264,7 @@ impl PoliciesPanel {
                 {
                     self.fig2 = Some((
                         at,
-                        Fig2Data::new(cell, &shown.bounds, shown.where_label(at)),
+                        Fig2Data::new(cell, &shown.bounds, shown.fig2_label(at, cell)),
                     ));
                 }
             }
@@ -265,7 +281,7 @@ impl PoliciesPanel {
             ui.vertical(|ui| {
                 ui.strong(format!("Fig. 2: the {source} cell's Q over the input box"));
                 match &self.fig2 {
-                    Some((_, data)) => data.plot_ui(ui, Vec2::new(340.0, 320.0)),
+                    Some((_, data)) => data.plot_ui(ui, Vec2::new(330.0, 300.0)),
                     None => {
                         ui.label("This cell is not an elliptic paraboloid: Q has no maximum.");
                     }
@@ -274,7 +290,11 @@ impl PoliciesPanel {
             ui.vertical(|ui| {
                 if let Some((_, data)) = &self.fig2 {
                     data.numbers_ui(ui);
-                    ui.weak("Filled squares: each policy's choice h; rings: the samples of Q it took; diamond: u*.");
+                    ui.weak(
+                        "In the plot: grey, level sets of Q; dashed, the level of Q(0) (gain 0); \
+                         frame, the box U; diamond, u*; filled squares, each policy's choice h; \
+                         rings, the samples of Q it took.",
+                    );
                     ui.add_space(10.0);
                 }
                 table2_ui(ui, shown.table2.as_ref());

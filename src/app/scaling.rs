@@ -1,14 +1,14 @@
 //! The Scaling panel: the paper's Fig. 4 measured live. The time of one
 //! decision against the input dimension d_u (log scale) for the five
 //! policies of Sec. 4.1 (HOO as an option), on the core's random concave
-//! quadratics, with each decision's sample count. The axial policies grow
-//! linearly in d_u; the grids exponentially.
+//! quadratics, with each decision's sample count. The axial policies' sample
+//! counts grow linearly in d_u; the grids' exponentially.
 
 use super::fig4_job::{Fig4Job, Fig4Plan, Measurement, Status};
-use super::palette::{policy_color, policy_label_ui};
+use super::palette::{policy_color, policy_label_ui, policy_marker};
 use super::{Nav, Panel};
 use crate::policy::PolicyKind;
-use egui_plot::{GridInput, GridMark, Legend, Line, MarkerShape, Plot, PlotPoints, Points};
+use egui_plot::{GridInput, GridMark, Legend, Line, Plot, PlotPoints, Points};
 use serde::{Deserialize, Serialize};
 use web_time::Duration;
 
@@ -148,9 +148,9 @@ impl ScalingPanel {
                     );
                     plot.add(
                         Points::new(kind.label(), PlotPoints::from(points))
-                            .shape(MarkerShape::Circle)
+                            .shape(policy_marker(kind))
                             .filled(true)
-                            .radius(3.5)
+                            .radius(4.0)
                             .color(color),
                     );
                 }
@@ -164,7 +164,7 @@ fn decades(input: GridInput) -> Vec<GridMark> {
     if !(lo.is_finite() && hi.is_finite()) || hi - lo > 60.0 {
         return Vec::new();
     }
-    (lo.floor() as i64..=hi.ceil() as i64)
+    (lo.ceil() as i64..=hi.floor() as i64)
         .map(|k| GridMark {
             value: k as f64,
             step_size: 1.0,
@@ -188,6 +188,7 @@ fn table_ui(ui: &mut egui::Ui, measurements: &[Measurement]) {
                         "d_u",
                         "samples per decision",
                         "time per decision",
+                        "ns / (sample · d_u)",
                         "decisions timed",
                     ] {
                         ui.strong(head);
@@ -205,6 +206,10 @@ fn table_ui(ui: &mut egui::Ui, measurements: &[Measurement]) {
                             Status::Measuring => ui.weak("measuring…"),
                             Status::Done(t) => ui.label(format_seconds(*t)),
                             Status::Skipped(why) => ui.weak(format!("skipped: {why}")),
+                        };
+                        match m.time_per_sample_and_dim_s() {
+                            Some(t) => ui.label(format!("{:.2}", t * 1e9)),
+                            None => ui.weak("-"),
                         };
                         ui.label(m.decisions.to_string());
                         ui.end_row();
@@ -293,11 +298,15 @@ impl Panel for ScalingPanel {
                 ));
                 self.plot_ui(ui, job);
                 ui.label(
-                "The axial policies (Manhattan, Axial Sum, Convex Sum) sample Q three times per \
-                 axis, so their samples and time grow linearly in d_u. Discrete samples a grid of \
-                 13 values per axis (13^d_u samples) and HOOT three levels of 11 (3·11^d_u): \
-                 exponential in d_u, which is why the grids stop at small d_u.",
-            );
+                    "The axial policies (Manhattan, Axial Sum, Convex Sum) sample Q about three \
+                 times per axis: their sample counts grow linearly in d_u. Discrete samples a \
+                 grid of 13 values per axis (13^d_u samples) and HOOT three levels of 11 \
+                 (3·11^d_u): exponential in d_u, which is why the grids stop at small d_u. \
+                 Each sample of this test function reads a d_u-long input, so a decision's \
+                 time is its samples times about d_u: the column ns / (sample · d_u) stays \
+                 roughly flat, and the axial policies' time grows about as d_u² here \
+                 (as in `cafvi fig4`).",
+                );
                 ui.add_space(6.0);
                 table_ui(ui, job.measurements());
             });
