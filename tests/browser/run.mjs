@@ -52,7 +52,7 @@ function serve(root) {
   const server = createServer((request, response) => {
     const path = decodeURIComponent(new URL(request.url, "http://x").pathname);
     if (path === BLANK) {
-      response.writeHead(200, { "content-type": MIME[".html"] }).end("<!DOCTYPE html><title>blank</title>");
+      response.writeHead(200, { "content-type": MIME[".html"] }).end('<!DOCTYPE html><title>blank</title><link rel="icon" href="data:,">');
       return;
     }
     const file = normalize(join(root, path.endsWith("/") ? path + "index.html" : path));
