@@ -116,10 +116,13 @@ impl Fig2Data {
             .x_axis_label("u1")
             .y_axis_label("u2")
             .show(ui, |plot| {
+                // No bands: egui_plot would draw a piece that is monotonic in
+                // x as a band, which looks thinner than the other pieces.
                 for piece in &self.levels {
                     plot.line(
                         Line::new("level sets of Q", PlotPoints::from(piece.clone()))
                             .color(text)
+                            .allow_band(false)
                             .width(1.0),
                     );
                 }
@@ -127,6 +130,7 @@ impl Fig2Data {
                     plot.line(
                         Line::new("Q = Q(0)", PlotPoints::from(piece.clone()))
                             .color(text)
+                            .allow_band(false)
                             .width(1.5)
                             .style(LineStyle::dashed_loose()),
                     );
