@@ -377,3 +377,58 @@ impl Panel for PoliciesPanel {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn settings_round_trip_and_bad_ones_are_refused() {
+        let mut panel = PoliciesPanel::default();
+        panel.settings.view = Fig3Axes::EccentricityRotation;
+        panel.settings.eccentricity_rotation.d = 3.0;
+        let saved = panel.save_settings().unwrap();
+        let mut other = PoliciesPanel::default();
+        other.load_settings(saved).unwrap();
+        assert_eq!(other.settings, panel.settings);
+        assert!(other
+            .load_settings(serde_json::json!({ "view": "sideways" }))
+            .is_err());
+        assert_eq!(other.settings, panel.settings);
+    }
+
+    #[test]
+    fn stored_grids_get_their_own_axes() {
+        let mut panel = PoliciesPanel::default();
+        let stored =
+            serde_json::json!({ "coefficient_rotation": { "axes": "eccentricity_rotation" } });
+        panel.load_settings(stored).unwrap();
+        assert_eq!(
+            panel.settings.coefficient_rotation.axes,
+            Fig3Axes::CoefficientRotation
+        );
+    }
+
+    #[test]
+    fn invalid_parameters_keep_the_last_grid_and_say_why() {
+        let mut panel = PoliciesPanel::default();
+        panel.settings.coefficient_rotation.x.steps = 11;
+        panel.settings.coefficient_rotation.y.steps = 9;
+        let ctx = egui::Context::default();
+        while panel.shown.is_none() {
+            panel.logic(&ctx);
+        }
+        panel.settings.coefficient_rotation.a = f64::NAN;
+        panel.logic(&ctx);
+        assert!(
+            panel
+                .error
+                .as_deref()
+                .is_some_and(|e| e.contains("a must be finite")),
+            "{:?}",
+            panel.error
+        );
+        assert!(panel.job.is_none());
+        assert_eq!(panel.shown.as_ref().unwrap().grid.params.x.steps, 11);
+    }
+}

@@ -46,17 +46,24 @@ impl Default for ScalingSettings {
 }
 
 impl ScalingSettings {
+    /// What to measure, with every setting brought into its range (a NaN
+    /// frame budget, which a typed "nan" could give, becomes the default).
     fn plan(&self) -> Fig4Plan {
         let mut policies = PolicyKind::PAPER.to_vec();
         if self.include_hoo {
             policies.push(PolicyKind::Hoo);
         }
+        let budget_ms = if self.frame_budget_ms.is_finite() {
+            self.frame_budget_ms.clamp(1.0, 100.0)
+        } else {
+            Self::default().frame_budget_ms
+        };
         Fig4Plan {
             policies,
             max_dim: self.max_dim.clamp(1, 1024),
             max_samples: self.max_samples.clamp(1, 10_000_000),
             seed: self.seed,
-            frame_budget: Duration::from_secs_f64(self.frame_budget_ms.clamp(1.0, 100.0) * 1e-3),
+            frame_budget: Duration::from_secs_f64(budget_ms * 1e-3),
         }
     }
 }
@@ -319,5 +326,51 @@ impl Panel for ScalingPanel {
     fn load_settings(&mut self, settings: serde_json::Value) -> Result<(), String> {
         self.settings = serde_json::from_value(settings).map_err(|e| e.to_string())?;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn any_settings_give_a_plan_in_range() {
+        let wild = ScalingSettings {
+            max_dim: usize::MAX,
+            max_samples: 0,
+            frame_budget_ms: f64::NAN,
+            ..ScalingSettings::default()
+        };
+        let plan = wild.plan();
+        assert_eq!(plan.max_dim, 1024);
+        assert_eq!(plan.max_samples, 1);
+        assert_eq!(plan.frame_budget, Duration::from_millis(10));
+        let huge = ScalingSettings {
+            frame_budget_ms: f64::INFINITY,
+            ..ScalingSettings::default()
+        };
+        assert_eq!(huge.plan().frame_budget, Duration::from_millis(10));
+    }
+
+    #[test]
+    fn times_read_with_their_unit() {
+        assert_eq!(format_seconds(2.5e-9), "2.50 ns");
+        assert_eq!(format_seconds(31.8e-6), "31.8 µs");
+        assert_eq!(format_seconds(0.338), "338 ms");
+        assert_eq!(format_seconds(2.0), "2.00 s");
+    }
+
+    #[test]
+    fn settings_round_trip_and_bad_ones_are_refused() {
+        let mut panel = ScalingPanel::default();
+        panel.settings.include_hoo = true;
+        let saved = panel.save_settings().unwrap();
+        let mut other = ScalingPanel::default();
+        other.load_settings(saved).unwrap();
+        assert_eq!(other.settings, panel.settings);
+        assert!(other
+            .load_settings(serde_json::json!({ "max_dim": "many" }))
+            .is_err());
+        assert_eq!(other.settings, panel.settings);
     }
 }
