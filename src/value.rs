@@ -156,3 +156,40 @@ impl QuadraticBasis {
 pub fn is_viable(theta: &[f64]) -> bool {
     !theta.is_empty() && theta.iter().all(|&t| t < 0.0)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lambda_reproduces_v_as_a_quadratic_form() {
+        // F = [|x0..2|^2, (x2 - x3)^2]: a block and a general row.
+        let basis = QuadraticBasis::new(
+            vec![
+                Feature::block("|x01|^2", 0..2),
+                Feature {
+                    name: "(x2-x3)^2".into(),
+                    rows: vec![vec![(2, 1.0), (3, -1.0)]],
+                },
+            ],
+            4,
+        );
+        let theta = [-2.0, -0.5];
+        let x = [0.3, -1.2, 0.7, 2.0];
+        let lambda = basis.lambda(&theta);
+        let xv = nalgebra::DVector::from_column_slice(&x);
+        let quadratic = (xv.transpose() * &lambda * &xv)[(0, 0)];
+        let v = basis.value(&theta, &x);
+        assert!((quadratic - v).abs() < 1e-12, "{quadratic} vs {v}");
+        assert!((v - (-2.0 * (0.09 + 1.44) - 0.5 * 1.69)).abs() < 1e-12);
+        assert_eq!(basis.eval(&x).len(), 2);
+    }
+
+    #[test]
+    fn viability_needs_every_component_negative() {
+        assert!(is_viable(&[-1.0, -1e-9]));
+        assert!(!is_viable(&[-1.0, 0.0]));
+        assert!(!is_viable(&[-1.0, f64::NAN]));
+        assert!(!is_viable(&[]));
+    }
+}

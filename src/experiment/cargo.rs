@@ -270,7 +270,7 @@ impl Table3Row {
         let steps: f64 = trials
             .iter()
             .filter_map(|t| t.metrics.as_ref())
-            .map(|m| m.t_s / 0.02)
+            .map(|m| m.steps as f64)
             .sum();
         Self {
             policy,

@@ -307,6 +307,8 @@ pub struct CargoMetrics {
     pub max_eta_rad: f64,
     /// Whether the rollout stopped on a non-finite or runaway state.
     pub diverged: bool,
+    /// Decisions taken (rows less one).
+    pub steps: usize,
 }
 
 impl CargoMetrics {
@@ -329,6 +331,7 @@ impl CargoMetrics {
             final_eta_rad: norm(last, SWING),
             max_eta_rad,
             diverged: trajectory.diverged(),
+            steps: trajectory.rows.len().saturating_sub(1),
         }
     }
 }
