@@ -335,3 +335,41 @@ impl CargoMetrics {
         }
     }
 }
+
+/// SPEC section 3: a viable theta whose velocity weight is small against
+/// its position weight tends to plan slow, under-damped or diverging
+/// trajectories. The ratio `|theta_v / theta_p|` below which the CLI warns:
+/// SPEC's `|theta_v| < 0.15` at the `theta_p` of about -23 we learn.
+pub const WEAK_VELOCITY_RATIO: f64 = 0.0065;
+
+/// Whether `theta = [theta_p, theta_v, theta_eta, theta_eta_dot]` has a weak
+/// velocity weight (see [`WEAK_VELOCITY_RATIO`]).
+pub fn weak_velocity_weight(theta: &[f64]) -> bool {
+    theta.len() == 4 && theta[0] != 0.0 && (theta[1] / theta[0]).abs() < WEAK_VELOCITY_RATIO
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn weak_velocity_weight_flags_the_tail_thetas() {
+        // Trials 8 and 29 of the 100 (84 s and not completed) against the mean.
+        assert!(weak_velocity_weight(&[-23.226, -0.096, -50.58, -0.303]));
+        assert!(weak_velocity_weight(&[-23.282, -0.133, -37.542, -0.417]));
+        assert!(!weak_velocity_weight(&[
+            -23.2046, -0.3146, -43.4158, -0.3353
+        ]));
+    }
+
+    #[test]
+    fn reward_is_zero_at_the_goal_and_penalises_below_ground() {
+        let task = CargoTask::new(CargoTaskParams::default()).unwrap();
+        assert_eq!(task.reward(&[0.0; STATE_DIM]), 0.0);
+        let above = task.reward(&CargoTask::state_at_rest([0.0, 0.0, 1.0]));
+        let below = task.reward(&CargoTask::state_at_rest([0.0, 0.0, -1.0]));
+        assert!(below < above && above < 0.0);
+        assert!(task.in_goal(&CargoTask::state_at_rest([0.005, 0.0, 0.0])));
+        assert!(!task.in_goal(&CargoTask::state_at_rest([0.02, 0.0, 0.0])));
+    }
+}

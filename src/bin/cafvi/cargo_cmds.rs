@@ -10,7 +10,9 @@ use cafvi_lab::experiment::cargo::{
 use cafvi_lab::learn::{FitRule, LearnStatus};
 use cafvi_lab::policy::{PolicyError, PolicyKind};
 use cafvi_lab::system::cargo::{SwingStep, INPUT_NAMES, STATE_NAMES};
-use cafvi_lab::task::cargo::{CargoMetrics, RewardWeights};
+use cafvi_lab::task::cargo::{
+    weak_velocity_weight, CargoMetrics, RewardWeights, WEAK_VELOCITY_RATIO,
+};
 use clap::{Args, ValueEnum};
 use rayon::prelude::*;
 use serde_json::json;
@@ -322,6 +324,10 @@ pub fn plan(args: PlanArgs) -> Result<(), CliError> {
     if !viable {
         eprintln!("warning: theta {theta:?} is NOT viable (a component is >= 0): this plan is not guaranteed to progress");
     }
+    let weak = viable && weak_velocity_weight(&theta);
+    if weak {
+        eprintln!("warning: theta_v / theta_p is below {WEAK_VELOCITY_RATIO}: such plans are often slow or diverge");
+    }
     let m = CargoMetrics::of(&trajectory);
     if let Some(path) = &args.csv {
         write_trajectory_csv(path, &trajectory)?;
@@ -330,7 +336,7 @@ pub fn plan(args: PlanArgs) -> Result<(), CliError> {
         let mut v = metrics_json(&m);
         let extra = json!({
             "task": "cargo", "policy": kind.cli_name(), "planning_time_s": planning_time_s,
-            "theta": theta, "viable": viable, "theta_learned": learned, "steps": trajectory.rows.len() - 1,
+            "theta": theta, "viable": viable, "theta_learned": learned, "weak_velocity_weight": weak, "steps": trajectory.rows.len() - 1,
         });
         if let (Some(a), Some(b)) = (v.as_object_mut(), extra.as_object()) {
             a.extend(b.clone());
