@@ -51,6 +51,18 @@ fn harness_sized(
     harness
 }
 
+/// Clicks the top bar's tab with this label: a selectable button, unlike
+/// a panel's own buttons, which may share a tab's label.
+fn click_tab(harness: &Harness<'_, LabApp>, name: &str) {
+    harness
+        .get_by(|node| {
+            node.role() == Role::Button
+                && node.label().as_deref() == Some(name)
+                && node.toggled().is_some()
+        })
+        .click();
+}
+
 fn with_probe() -> Vec<Box<dyn Panel>> {
     let mut all = panels();
     all.push(Box::new(ProbePanel));
@@ -110,10 +122,9 @@ fn every_tab_is_found_by_its_label_and_shows_its_panel() {
     let infos = harness.state().panel_infos().to_vec();
     assert!(infos.len() >= 2);
     for info in infos.iter().chain(infos.iter().rev()) {
-        harness
-            .get_by_role_and_label(Role::Button, info.name)
-            .click();
-        harness.run();
+        click_tab(&harness, info.name);
+        // Steps, not `run`: a panel may keep repainting while it works.
+        harness.run_steps(4);
         assert_eq!(harness.state().active_panel(), Some(*info));
         let probe_shown = harness.query_by_label("probe content").is_some();
         assert_eq!(
@@ -124,8 +135,8 @@ fn every_tab_is_found_by_its_label_and_shows_its_panel() {
         );
     }
     // The Paper panel is drawn only when its tab is selected.
-    harness.get_by_role_and_label(Role::Button, "Paper").click();
-    harness.run();
+    click_tab(&harness, "Paper");
+    harness.run_steps(4);
     harness.get_by_role_and_label(Role::Label, "What CAFVI does");
 }
 

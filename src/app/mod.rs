@@ -18,13 +18,13 @@
 //!
 //!    /// Shows ... (Fig. N of the paper).
 //!    #[derive(Default)]
-//!    pub struct ScalingPanel {
-//!        settings: ScalingSettings, // a serde struct with the paper's defaults
+//!    pub struct MyPanel {
+//!        settings: MySettings, // a serde struct with the paper's defaults
 //!    }
 //!
-//!    impl Panel for ScalingPanel {
-//!        fn name(&self) -> &'static str { "Scaling" }     // the tab's label
-//!        fn id(&self) -> &'static str { "scaling" }       // the URL hash: #scaling
+//!    impl Panel for MyPanel {
+//!        fn name(&self) -> &'static str { "My panel" } // the tab's label
+//!        fn id(&self) -> &'static str { "my-panel" }   // the URL hash: #my-panel
 //!        fn controls_ui(&mut self, ui: &mut egui::Ui) { /* sliders, buttons */ }
 //!        fn content_ui(&mut self, ui: &mut egui::Ui, nav: &mut Nav<'_>) { /* plots */ }
 //!        // Optional: `logic` (per-frame work, e.g. a few learner steps within a
@@ -33,12 +33,14 @@
 //!    ```
 //!
 //! 2. Declare it below (`mod my_panel;`) and add one line to the list in
-//!    [`registry::panels`]: `Box::new(my_panel::ScalingPanel::default()),`.
+//!    [`panels`] (`src/app/registry.rs`):
+//!    `Box::new(my_panel::MyPanel::default()),`.
 //!
 //! The tab, the URL hash, persistence of its settings and the link from the
-//! Paper panel's map (a row whose panel is named "Scaling" stops saying
-//! "(coming)") follow from that. The egui_kittest test in `tests/ui_shell.rs`
-//! then finds the new tab by its label and clicks it, with no change.
+//! Paper panel's map (rows whose panel is named "My panel" stop saying
+//! "(coming)"; the rows are in [`paper_map::PAPER_MAP`]) follow from that.
+//! The egui_kittest test in `tests/ui_shell.rs` then finds the new tab by its
+//! label and clicks it, with no change.
 
 mod fig2_view;
 mod fig3_job;

@@ -15,6 +15,9 @@ pub const AUTHORS: &str =
 /// Where the paper appeared.
 pub const VENUE: &str = "IEEE/CAA Journal of Automatica Sinica, vol. 1, no. 3, 2014";
 
+/// The widest a cell of the map may be, in points; longer text wraps.
+const MAP_CELL_WIDTH: f32 = 330.0;
+
 /// The panel's sections, in order, for the "Go to" buttons.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Section {
@@ -185,27 +188,34 @@ impl PaperPanel {
             ui.weak("No rows: tick a kind under \"The map shows\".");
             return;
         }
-        egui::Grid::new("paper_map")
-            .num_columns(4)
-            .striped(true)
-            .spacing([16.0, 6.0])
+        // Cells wrap at MAP_CELL_WIDTH, so a long "what" grows the row, not
+        // the table; a window narrower than the table scrolls it sideways.
+        egui::ScrollArea::horizontal()
+            .id_salt("paper_map_scroll")
             .show(ui, |ui| {
-                for header in ["In the paper", "What it is", "Code", "Panel"] {
-                    ui.label(egui::RichText::new(header).strong());
-                }
-                ui.end_row();
-                for row in self.shown_rows() {
-                    ui.label(row.paper);
-                    ui.label(row.what);
-                    code_ui(ui, row.code);
-                    match row.panel {
-                        Some(name) => nav.link_ui(ui, name),
-                        None => {
-                            ui.weak("none yet");
+                egui::Grid::new("paper_map")
+                    .num_columns(4)
+                    .striped(true)
+                    .spacing([16.0, 6.0])
+                    .max_col_width(MAP_CELL_WIDTH)
+                    .show(ui, |ui| {
+                        for header in ["In the paper", "What it is", "Code", "Panel"] {
+                            ui.label(egui::RichText::new(header).strong());
                         }
-                    }
-                    ui.end_row();
-                }
+                        ui.end_row();
+                        for row in self.shown_rows() {
+                            ui.label(row.paper);
+                            ui.add(egui::Label::new(row.what).wrap());
+                            code_ui(ui, row.code);
+                            match row.panel {
+                                Some(name) => nav.link_ui(ui, name),
+                                None => {
+                                    ui.weak("none yet");
+                                }
+                            }
+                            ui.end_row();
+                        }
+                    });
             });
     }
 }

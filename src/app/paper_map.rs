@@ -142,17 +142,18 @@ pub const PAPER_MAP: &[MapRow] = &[
     },
     MapRow {
         paper: "Table 3, Fig. 5-6",
-        what: "cargo delivery: learning and 100 planned trials",
+        what: "cargo delivery: Table 3's metrics and Fig. 6 per policy from one start \
+               (100 trials: `cafvi table3`); Fig. 5's curve in the Learner panel",
         kind: Kind::Result,
         code: module("src/experiment/cargo.rs"),
         panel: Some("Cargo delivery"),
     },
     MapRow {
         paper: "Table 4",
-        what: "cargo delivery on a higher-fidelity plant",
+        what: "cargo delivery on a higher-fidelity plant (`cafvi table4`; no panel yet)",
         kind: Kind::Result,
         code: module("src/experiment/cargo.rs"),
-        panel: Some("Cargo delivery"),
+        panel: None,
     },
     MapRow {
         paper: "Fig. 8-9",
