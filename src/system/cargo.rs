@@ -119,6 +119,7 @@ pub struct CargoPrepared {
 
 impl CargoPrepared {
     /// The swing acceleration `eta_dd` under the vehicle acceleration `a`.
+    #[inline]
     pub fn swing_acceleration(&self, a: &[f64]) -> [f64; 2] {
         let mut eta_dd = self.eta_dd_free;
         for (row, out) in self.b.iter().zip(eta_dd.iter_mut()) {
@@ -191,6 +192,7 @@ impl ControlAffine for CargoSystem {
         self.params.dt_s
     }
 
+    #[inline]
     fn prepare(&self, x: &[f64]) -> CargoPrepared {
         let mut state = [0.0; STATE_DIM];
         state.copy_from_slice(&x[..STATE_DIM]);
@@ -215,6 +217,7 @@ impl ControlAffine for CargoSystem {
         }
     }
 
+    #[inline]
     fn step_prepared(&self, prepared: &CargoPrepared, u: &[f64], x_next: &mut [f64]) {
         let dt = self.params.dt_s;
         let x = &prepared.x;

@@ -7,7 +7,7 @@ use cafvi_lab::experiment::cargo::{
     self as cargo, CargoExperimentParams, Fig5Row, FlightMode, FlightParams, StartRule, Table3Row,
     Table4Row,
 };
-use cafvi_lab::learn::{FitRule, LearnStatus};
+use cafvi_lab::learn::{FitRule, LearnOutcome, LearnStatus, Learner};
 use cafvi_lab::policy::{PolicyError, PolicyKind};
 use cafvi_lab::system::cargo::{SwingStep, INPUT_NAMES, STATE_NAMES};
 use cafvi_lab::task::cargo::{
@@ -211,6 +211,26 @@ fn status_text(status: &LearnStatus) -> String {
     }
 }
 
+/// One learning run, stepped here so that a progress bar can follow it.
+fn learn_with_progress(
+    params: &CargoExperimentParams,
+    kind: PolicyKind,
+    seed: u64,
+) -> Result<LearnOutcome, CliError> {
+    let mut learner = Learner::new(
+        params.task()?,
+        params.policy(kind),
+        params.learn.clone(),
+        seed,
+    )?;
+    let bar = progress(params.learn.max_iterations as u64, "learn");
+    while learner.step().is_some() {
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    Ok(learner.outcome())
+}
+
 /// `cafvi learn`: one learning run.
 #[derive(Args, Debug)]
 pub struct LearnArgs {
@@ -235,7 +255,7 @@ pub fn learn(args: LearnArgs) -> Result<(), CliError> {
     let kind = parse_policy(&args.policy)?;
     let params = args.cargo.resolve()?;
     let t0 = Instant::now();
-    let outcome = cargo::learn(&params, kind, args.seed)?;
+    let outcome = learn_with_progress(&params, kind, args.seed)?;
     let learning_time_s = t0.elapsed().as_secs_f64();
     if args.json {
         print_json(&json!({
@@ -303,7 +323,7 @@ pub fn plan(args: PlanArgs) -> Result<(), CliError> {
     let (theta, viable, learned) = match &args.theta {
         Some(t) => (t.clone(), cafvi_lab::value::is_viable(t), false),
         None => {
-            let outcome = cargo::learn(&params, kind, args.seed)?;
+            let outcome = learn_with_progress(&params, kind, args.seed)?;
             if let LearnStatus::Diverged(reason) = &outcome.status {
                 return Err(CliError::Run(format!(
                     "learning diverged ({reason}); refusing to plan"
