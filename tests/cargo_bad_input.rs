@@ -147,6 +147,7 @@ fn cli_refuses_bad_arguments_with_status_two_and_one_line() {
         &["learn", "--gamma", "nan"],
         &["learn", "--n-s", "0"],
         &["learn", "--dt", "-0.02"],
+        &["plan", "--dt", "1e-9", "--theta=-1,-1,-1,-1"],
         &["learn", "--policy", "greedy"],
         &["learn", "--task", "rendezvous"],
         &["learn", "--weights", "1,2,3"],

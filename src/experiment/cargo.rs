@@ -66,6 +66,13 @@ impl CargoExperimentParams {
         self.task.validate()?;
         self.learn.validate(4)?;
         self.rollout.validate()?;
+        let steps = self.rollout.max_duration_s / self.task.model.dt_s;
+        if steps > crate::task::rollout::MAX_STEPS as f64 {
+            return Err(PolicyError(format!(
+                "max_duration_s / dt_s = {steps:.0} steps exceeds the limit {}",
+                crate::task::rollout::MAX_STEPS
+            )));
+        }
         match &self.start {
             StartRule::Fixed(p) if p.iter().any(|v| !v.is_finite() || v.abs() > 1e4) => Err(
                 PolicyError("the start position must be finite and within 1e4 m".into()),

@@ -11,6 +11,9 @@ use rand::rngs::StdRng;
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
 
+/// The most steps one rollout may take.
+pub const MAX_STEPS: u64 = 10_000_000;
+
 /// The planner's settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -132,6 +135,11 @@ impl<T: Task> Rollout<T> {
         }
         let dt = task.system().dt_s();
         let max_steps = (params.max_duration_s / dt).round() as u64;
+        if max_steps > MAX_STEPS {
+            return Err(PolicyError(format!(
+                "max_duration_s / dt_s = {max_steps} steps exceeds the limit {MAX_STEPS}"
+            )));
+        }
         let mut rollout = Self {
             task,
             policy,
