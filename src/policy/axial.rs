@@ -52,25 +52,38 @@ pub fn manhattan(
     (p, value, flat)
 }
 
-/// The axis maxima through 0, `argmax Q_{x,i}^{(0)}` for every axis, and how
-/// many axes had none. `Q(0)` is sampled once and shared between the axes
-/// when 0 is one of the sample points.
+/// Input dimensions up to this use stack scratch space (no allocation).
+const STACK_DIM: usize = 16;
+
+/// Runs `f` on a zeroed scratch slice of length `d`: on the stack for small
+/// `d`, on the heap otherwise.
+fn with_scratch<R>(d: usize, f: impl FnOnce(&mut [f64]) -> R) -> R {
+    if d <= STACK_DIM {
+        f(&mut [0.0; STACK_DIM][..d])
+    } else {
+        f(&mut vec![0.0; d])
+    }
+}
+
+/// The axis maxima through 0, `argmax Q_{x,i}^{(0)}` for every axis, written
+/// to `maxima`; returns how many axes had none. `Q(0)` is sampled once and
+/// shared between the axes when 0 is one of the sample points.
 fn axis_maxima_through_origin(
     q: &mut dyn FnMut(&[f64]) -> f64,
     bounds: &InputBox,
     params: &PolicyParams,
-) -> (Vec<f64>, usize) {
-    let mut p = vec![0.0; bounds.dim()];
-    let q0 = params.axis_sample_fractions.contains(&0.0).then(|| q(&p));
-    let mut flat = 0;
-    let maxima = (0..bounds.dim())
-        .map(|i| {
-            let m = axis_through(q, &mut p, i, bounds, params, q0);
-            flat += usize::from(m == AxisMaximum::NoMaximum);
-            m.choice()
-        })
-        .collect();
-    (maxima, flat)
+    maxima: &mut [f64],
+) -> usize {
+    with_scratch(bounds.dim(), |p| {
+        let q0 = params.axis_sample_fractions.contains(&0.0).then(|| q(p));
+        let mut flat = 0;
+        for (i, m) in maxima.iter_mut().enumerate() {
+            let axis = axis_through(q, p, i, bounds, params, q0);
+            flat += usize::from(axis == AxisMaximum::NoMaximum);
+            *m = axis.choice();
+        }
+        flat
+    })
 }
 
 /// Eq. (14), the Convex Sum policy: `sum_i lambda_i e_i argmax Q_{x,i}^{(0)}`.
@@ -79,8 +92,9 @@ pub fn convex_sum(
     bounds: &InputBox,
     params: &PolicyParams,
 ) -> AxialChoice {
-    let (mut u, flat) = axis_maxima_through_origin(q, bounds, params);
     let d_u = bounds.dim();
+    let mut u = vec![0.0; d_u];
+    let flat = axis_maxima_through_origin(q, bounds, params, &mut u);
     for (i, m) in u.iter_mut().enumerate() {
         *m *= params.lambda(i, d_u);
     }
@@ -95,18 +109,20 @@ pub fn axial_sum(
     bounds: &InputBox,
     params: &PolicyParams,
 ) -> AxialChoice {
-    let (maxima, flat) = axis_maxima_through_origin(q, bounds, params);
     let d_u = bounds.dim();
-    let convex: Vec<f64> = maxima
-        .iter()
-        .enumerate()
-        .map(|(i, m)| params.lambda(i, d_u) * m)
-        .collect();
-    let q_convex = q(&convex);
-    let q_sum = q(&maxima);
-    if q_convex >= q_sum || q_sum.is_nan() {
-        (convex, q_convex, flat)
-    } else {
-        (maxima, q_sum, flat)
-    }
+    let mut maxima = vec![0.0; d_u];
+    let flat = axis_maxima_through_origin(q, bounds, params, &mut maxima);
+    with_scratch(d_u, |convex| {
+        for (i, (c, m)) in convex.iter_mut().zip(&maxima).enumerate() {
+            *c = params.lambda(i, d_u) * m;
+        }
+        let q_convex = q(convex);
+        let q_sum = q(&maxima);
+        if q_convex >= q_sum || q_sum.is_nan() {
+            maxima.copy_from_slice(convex);
+            (maxima, q_convex, flat)
+        } else {
+            (maxima, q_sum, flat)
+        }
+    })
 }
