@@ -42,10 +42,19 @@
 //! The egui_kittest test in `tests/ui_shell.rs` then finds the new tab by its
 //! label and clicks it, with no change.
 
+mod cargo_panel;
+mod cargo_plots;
+mod cargo_runs;
+mod cargo_scene;
+mod fields;
 mod fig2_view;
 mod fig3_job;
 mod fig4_job;
 pub mod heatmap;
+pub mod learned_theta;
+mod learner;
+mod learner_controls;
+mod learner_plots;
 mod nav;
 mod notes;
 pub mod palette;
@@ -57,6 +66,7 @@ mod policies_controls;
 mod registry;
 pub mod route;
 mod scaling;
+pub mod scene3d;
 mod shell;
 pub mod state;
 mod table2_view;
@@ -66,6 +76,8 @@ mod url_hash;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 
+pub use cargo_panel::CargoPanel;
+pub use learner::LearnerPanel;
 pub use nav::{Nav, PanelInfo};
 pub use panel::Panel;
 pub use registry::panels;

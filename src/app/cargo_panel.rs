@@ -1,0 +1,467 @@
+//! The Cargo delivery panel (Sec. 4.2): a quadrotor with a suspended load
+//! flown 3 m to the goal by a learned controller. Several policies plan from
+//! the same start; the 3-D view animates them overlaid (play, pause, scrub,
+//! speed; orbit and zoom), Fig. 6's plots run under it and Table 3's
+//! metrics are given for the runs shown.
+//!
+//! Theta comes from the panel's own learning runs (each axial policy learns
+//! its own, as in Table 3) or from the Learner panel. A plan made with a
+//! theta that is not viable (a component >= 0, Theorem 3.2) is labelled so,
+//! here and in the table (SPEC section 2: never plan with a non-viable theta
+//! without saying so).
+
+use super::cargo_plots::fig6_ui;
+use super::cargo_runs::{CargoRuns, PlanState, ThetaOrigin, ThetaPlan, BORROWED_FROM};
+use super::cargo_scene::cargo_scene_ui;
+use super::fields::{f64_field_ui, refusal_ui, u64_field_ui};
+use super::learned_theta::{LearnedTheta, SharedTheta};
+use super::palette::{policy_color, policy_label_ui};
+use super::scene3d::OrbitCamera;
+use super::{Nav, Panel};
+use crate::policy::PolicyKind;
+use serde::{Deserialize, Serialize};
+use web_time::Duration;
+
+/// The time learning and planning may take per frame.
+pub const FRAME_BUDGET: Duration = Duration::from_millis(8);
+
+/// The label of the playback time: `"t = 1.23 s of 9.61 s"` (tests read it).
+pub fn time_label(t_s: f64, end_s: f64) -> String {
+    format!("t = {t_s:.2} s of {end_s:.2} s")
+}
+
+/// Where the plans' theta comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ThetaSource {
+    /// Learn here: each axial policy its own theta from `seed`.
+    LearnHere,
+    /// The Learner panel's current theta, for every policy.
+    LearnerPanel,
+}
+
+/// The panel's settings; persisted between starts.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct CargoSettings {
+    /// The policies planned, in the order of [`PolicyKind::ALL`].
+    pub policies: Vec<PolicyKind>,
+    /// The start position (at rest, load hanging); SPEC: (-2, -2, 1), 3 m away.
+    pub start_m: [f64; 3],
+    /// Where theta comes from.
+    pub source: ThetaSource,
+    /// The learning seed when learning here.
+    pub seed: u64,
+    /// Playback speed, times real time.
+    pub speed: f64,
+    /// The 3-D view's camera.
+    pub camera: OrbitCamera,
+}
+
+impl Default for CargoSettings {
+    fn default() -> Self {
+        Self {
+            policies: PolicyKind::AXIAL.to_vec(),
+            start_m: [-2.0, -2.0, 1.0],
+            source: ThetaSource::LearnHere,
+            seed: 1,
+            speed: 1.0,
+            camera: OrbitCamera::default(),
+        }
+    }
+}
+
+/// What the plans on screen were made from.
+#[derive(Clone, Debug, PartialEq)]
+struct PlanKey {
+    policies: Vec<PolicyKind>,
+    start_m: [f64; 3],
+    source: ThetaSource,
+    seed: u64,
+    learned: Option<LearnedTheta>,
+}
+
+/// The Cargo delivery panel.
+pub struct CargoPanel {
+    settings: CargoSettings,
+    shared: SharedTheta,
+    runs: Option<CargoRuns>,
+    key: Option<PlanKey>,
+    error: Option<String>,
+    t_s: f64,
+    playing: bool,
+}
+
+impl CargoPanel {
+    /// A panel that can plan with the theta the Learner panel puts in `shared`.
+    pub fn new(shared: SharedTheta) -> Self {
+        Self {
+            settings: CargoSettings::default(),
+            shared,
+            runs: None,
+            key: None,
+            error: None,
+            t_s: 0.0,
+            playing: false,
+        }
+    }
+
+    fn current_key(&self) -> PlanKey {
+        let s = &self.settings;
+        PlanKey {
+            policies: PolicyKind::ALL
+                .into_iter()
+                .filter(|k| s.policies.contains(k))
+                .collect(),
+            start_m: s.start_m,
+            source: s.source,
+            seed: s.seed,
+            learned: match s.source {
+                ThetaSource::LearnerPanel => self.shared.borrow().clone(),
+                ThetaSource::LearnHere => None,
+            },
+        }
+    }
+
+    /// Starts new plans when the settings (or the Learner's theta, when
+    /// planning with it) changed.
+    fn sync(&mut self) {
+        let key = self.current_key();
+        if self.key.as_ref() == Some(&key) {
+            return;
+        }
+        let theta = match (key.source, &key.learned) {
+            (ThetaSource::LearnHere, _) => Some(ThetaPlan::LearnEach { seed: key.seed }),
+            (ThetaSource::LearnerPanel, Some(learned)) => {
+                Some(ThetaPlan::Given(Box::new(learned.clone())))
+            }
+            (ThetaSource::LearnerPanel, None) => None,
+        };
+        let built = match theta {
+            Some(theta) => CargoRuns::new(&key.policies, key.start_m, &theta),
+            None => Err(
+                "the Learner panel has no θ yet: open it and run or step it, or learn here".into(),
+            ),
+        };
+        self.key = Some(key);
+        self.t_s = 0.0;
+        match built {
+            Ok(runs) => {
+                self.runs = Some(runs);
+                self.error = None;
+                self.playing = true;
+            }
+            Err(reason) => {
+                self.runs = None;
+                self.error = Some(reason);
+                self.playing = false;
+            }
+        }
+    }
+
+    /// The longest trajectory planned so far, in s.
+    fn end_s(&self) -> f64 {
+        self.runs.as_ref().map_or(0.0, |runs| {
+            runs.runs
+                .iter()
+                .filter_map(|r| r.trajectory().map(|t| t.duration_s()))
+                .fold(0.0, f64::max)
+        })
+    }
+
+    fn playback_ui(&mut self, ui: &mut egui::Ui) {
+        let end = self.end_s();
+        ui.horizontal(|ui| {
+            if ui
+                .button("Rewind")
+                .on_hover_text("back to the start")
+                .clicked()
+            {
+                self.t_s = 0.0;
+            }
+            if self.playing {
+                if ui.button("Pause").clicked() {
+                    self.playing = false;
+                }
+            } else if ui.button("Play").clicked() {
+                if self.t_s >= end && self.runs.as_ref().is_some_and(CargoRuns::is_finished) {
+                    self.t_s = 0.0;
+                }
+                self.playing = true;
+            }
+            let mut t = self.t_s;
+            let slider = ui.add(
+                egui::Slider::new(&mut t, 0.0..=end.max(0.02))
+                    .show_value(false)
+                    .text("time"),
+            );
+            if slider.changed() {
+                self.t_s = t.min(end);
+                self.playing = false;
+            }
+            ui.label(time_label(self.t_s, end));
+        });
+    }
+
+    fn controls_inner_ui(&mut self, ui: &mut egui::Ui) {
+        let s = &mut self.settings;
+        ui.heading("Policies");
+        for kind in PolicyKind::ALL {
+            let mut on = s.policies.contains(&kind);
+            let text = egui::RichText::new(kind.label()).color(policy_color(kind));
+            if ui.checkbox(&mut on, text).changed() {
+                if on {
+                    s.policies.push(kind);
+                } else {
+                    s.policies.retain(|k| *k != kind);
+                }
+            }
+        }
+        ui.separator();
+        ui.heading("Start (m)");
+        ui.small("the vehicle at rest, load hanging; the goal is the origin");
+        let names = ["x", "y", "z"];
+        for (name, v) in names.iter().zip(s.start_m.iter_mut()) {
+            f64_field_ui(ui, name, v, 0.05);
+        }
+        let r: f64 = s.start_m.iter().map(|v| v * v).sum::<f64>().sqrt();
+        if r.is_finite() {
+            ui.small(format!("{r:.2} m from the goal (the paper: 3 m)"));
+        }
+        ui.separator();
+        ui.heading("θ");
+        ui.radio_value(
+            &mut s.source,
+            ThetaSource::LearnHere,
+            "learn here (each axial policy its own)",
+        );
+        if s.source == ThetaSource::LearnHere {
+            u64_field_ui(ui, "seed", &mut s.seed);
+            ui.small(format!(
+                "Algorithm 1 with the lab's default settings. Discrete, HOOT and HOO plan with the \
+                 {} θ: one of their learning iterations would take longer than a frame.",
+                BORROWED_FROM.label()
+            ));
+        }
+        ui.radio_value(
+            &mut s.source,
+            ThetaSource::LearnerPanel,
+            "the Learner panel's θ",
+        );
+        if s.source == ThetaSource::LearnerPanel {
+            match &*self.shared.borrow() {
+                Some(l) => {
+                    ui.small(l.describe());
+                }
+                None => {
+                    ui.small("none yet");
+                }
+            }
+        }
+        ui.separator();
+        ui.heading("Playback");
+        ui.add(
+            egui::Slider::new(&mut s.speed, 0.1..=10.0)
+                .logarithmic(true)
+                .text("× real time"),
+        );
+        if ui.button("Reset view").clicked() {
+            s.camera = OrbitCamera::default();
+        }
+    }
+
+    fn warnings_ui(ui: &mut egui::Ui, runs: &CargoRuns) {
+        for run in &runs.runs {
+            if run.viable == Some(false) && !matches!(run.state, PlanState::Refused(_)) {
+                ui.colored_label(
+                    ui.visuals().warn_fg_color,
+                    format!(
+                        "Warning: {}: planned with a NON-VIABLE controller (a θ component ≥ 0, Theorem 3.2 does not hold)",
+                        run.kind.label()
+                    ),
+                );
+            }
+            if let PlanState::Refused(reason) = &run.state {
+                ui.colored_label(
+                    ui.visuals().error_fg_color,
+                    format!("{}: not planned: {reason}", run.kind.label()),
+                );
+            }
+            if let PlanState::Done { metrics, .. } = &run.state {
+                if metrics.diverged {
+                    ui.colored_label(
+                        ui.visuals().error_fg_color,
+                        format!("{}: the trajectory diverged", run.kind.label()),
+                    );
+                }
+            }
+        }
+    }
+}
+
+impl Panel for CargoPanel {
+    fn name(&self) -> &'static str {
+        "Cargo delivery"
+    }
+
+    fn id(&self) -> &'static str {
+        "cargo"
+    }
+
+    fn logic(&mut self, ctx: &egui::Context) {
+        self.sync();
+        let mut working = false;
+        if let Some(runs) = &mut self.runs {
+            if !runs.is_finished() {
+                runs.work(FRAME_BUDGET);
+                working = true;
+            }
+        }
+        if self.playing {
+            let dt = f64::from(ctx.input(|i| i.stable_dt).min(0.1));
+            let end = self.end_s();
+            self.t_s = (self.t_s + dt * self.settings.speed).min(end);
+            let finished = self.runs.as_ref().is_none_or(CargoRuns::is_finished);
+            if finished && self.t_s >= end {
+                self.playing = false;
+            }
+        }
+        if working || self.playing {
+            ctx.request_repaint();
+        }
+    }
+
+    fn controls_ui(&mut self, ui: &mut egui::Ui) {
+        self.controls_inner_ui(ui);
+    }
+
+    fn content_ui(&mut self, ui: &mut egui::Ui, _nav: &mut Nav<'_>) {
+        self.sync();
+        ui.heading("Swing-free cargo delivery (Sec. 4.2)");
+        if let Some(reason) = &self.error {
+            refusal_ui(ui, reason);
+        }
+        self.playback_ui(ui);
+        if let Some(runs) = &self.runs {
+            if let Some(progress) = runs.progress() {
+                ui.label(progress);
+            }
+            Self::warnings_ui(ui, runs);
+        }
+        let plots_h = 170.0;
+        let table_h = 24.0 * (self.settings.policies.len() as f32 + 2.0);
+        let scene_h = (ui.available_height() - plots_h - table_h - 40.0).max(220.0);
+        let (rect, response) = ui.allocate_exact_size(
+            egui::vec2(ui.available_width(), scene_h),
+            egui::Sense::drag(),
+        );
+        if self.settings.camera.handle_input(ui, &response) {
+            ui.ctx().request_repaint();
+        }
+        let painter = ui.painter_at(rect);
+        cargo_scene_ui(
+            &painter,
+            ui.visuals(),
+            &self.settings.camera,
+            self.runs.as_ref(),
+            self.settings.start_m,
+            self.t_s,
+        );
+        if let Some(runs) = &self.runs {
+            metrics_table_ui(ui, runs);
+            fig6_ui(ui, runs, self.t_s, plots_h);
+        }
+    }
+
+    fn save_settings(&self) -> Option<serde_json::Value> {
+        serde_json::to_value(&self.settings).ok()
+    }
+
+    fn load_settings(&mut self, settings: serde_json::Value) -> Result<(), String> {
+        self.settings = serde_json::from_value(settings).map_err(|e| e.to_string())?;
+        self.key = None;
+        Ok(())
+    }
+}
+
+/// Table 3's metrics for the runs shown (one trajectory per policy, not the
+/// paper's means over 100 trials).
+fn metrics_table_ui(ui: &mut egui::Ui, runs: &CargoRuns) {
+    egui::Grid::new("cargo metrics")
+        .striped(true)
+        .spacing([14.0, 2.0])
+        .show(ui, |ui| {
+            for h in [
+                "policy",
+                "θ",
+                "completed",
+                "t (s)",
+                "final |p| (cm)",
+                "final |η| (°)",
+                "max |η| (°)",
+                "planning (ms)",
+                "learning (s)",
+            ] {
+                ui.strong(h);
+            }
+            ui.end_row();
+            for run in &runs.runs {
+                policy_label_ui(ui, run.kind);
+                let theta = match (run.viable, &run.origin) {
+                    (None, _) => "learning…".to_owned(),
+                    (Some(v), origin) => {
+                        let from = match origin {
+                            Some(ThetaOrigin::LearnedHere { policy, .. })
+                                if *policy != run.kind =>
+                            {
+                                format!(" ({}'s)", policy.label())
+                            }
+                            Some(ThetaOrigin::LearnerPanel(_)) => " (Learner panel's)".to_owned(),
+                            _ => String::new(),
+                        };
+                        format!("{}{from}", if v { "viable" } else { "NOT viable" })
+                    }
+                };
+                let shown = if run.viable == Some(false) {
+                    ui.colored_label(ui.visuals().warn_fg_color, theta)
+                } else {
+                    ui.label(theta)
+                };
+                if let Some(origin) = &run.origin {
+                    shown.on_hover_text(origin.describe());
+                }
+                match &run.state {
+                    PlanState::Done { metrics: m, .. } => {
+                        ui.label(if m.completed {
+                            "yes"
+                        } else if m.diverged {
+                            "no (diverged)"
+                        } else {
+                            "no (time cap)"
+                        });
+                        ui.label(format!("{:.2}", m.t_s));
+                        ui.label(format!("{:.2}", 100.0 * m.final_p_m));
+                        ui.label(format!("{:.2}", m.final_eta_rad.to_degrees()));
+                        ui.label(format!("{:.2}", m.max_eta_rad.to_degrees()));
+                        ui.label(format!("{:.2}", 1e3 * run.plan_s));
+                    }
+                    PlanState::Planning(_) => {
+                        ui.label("planning…");
+                    }
+                    PlanState::Waiting => {
+                        ui.label("waiting for θ");
+                    }
+                    PlanState::Refused(_) => {
+                        ui.colored_label(ui.visuals().error_fg_color, "not planned");
+                    }
+                }
+                if matches!(run.state, PlanState::Done { .. }) {
+                    match runs.learn_s(run) {
+                        Some(s) => ui.label(format!("{s:.2}")),
+                        None => ui.label("–"),
+                    };
+                }
+                ui.end_row();
+            }
+        });
+}

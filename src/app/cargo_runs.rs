@@ -1,0 +1,313 @@
+//! The Cargo delivery panel's work: learn theta (Algorithm 1) where needed,
+//! then plan one closed-loop trajectory per policy from the same start
+//! (Sec. 4.2, Table 3, Fig. 6), all a bounded amount per frame.
+//!
+//! Everything here calls the core: [`Learner::step`] (one iteration),
+//! [`Rollout::step`] (one 50 Hz decision) and [`CargoMetrics::of`] (Table
+//! 3's metrics). Only the per-frame scheduling and the clock are the UI's.
+
+use super::learned_theta::LearnedTheta;
+use crate::experiment::cargo::CargoExperimentParams;
+use crate::learn::{LearnStatus, Learner};
+use crate::policy::PolicyKind;
+use crate::task::cargo::{CargoMetrics, CargoTask};
+use crate::task::rollout::{Rollout, Trajectory};
+use web_time::{Duration, Instant};
+
+/// Rollout steps between two looks at the clock.
+const STEPS_PER_CHECK: usize = 10;
+
+/// Where a plan's theta comes from, for its label.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ThetaOrigin {
+    /// Learned in this panel with this policy and seed.
+    LearnedHere { policy: PolicyKind, seed: u64 },
+    /// Handed over by the Learner panel.
+    LearnerPanel(Box<LearnedTheta>),
+}
+
+impl ThetaOrigin {
+    /// A short description for tables and legends.
+    pub fn describe(&self) -> String {
+        match self {
+            Self::LearnedHere { policy, seed } => {
+                format!("learned here with {}, seed {seed}", policy.label())
+            }
+            Self::LearnerPanel(l) => l.describe(),
+        }
+    }
+}
+
+/// One learning run of the panel's own.
+struct LearnJob {
+    policy: PolicyKind,
+    seed: u64,
+    learner: Learner<CargoTask>,
+    compute_s: f64,
+}
+
+/// Where one policy's plan stands.
+pub enum PlanState {
+    /// Waiting for its theta to be learned.
+    Waiting,
+    /// Being planned, a few steps per frame.
+    Planning(Box<Rollout<CargoTask>>),
+    /// Planned to the goal, the cap or divergence.
+    Done {
+        /// The trajectory.
+        trajectory: Trajectory,
+        /// Table 3's metrics of it.
+        metrics: CargoMetrics,
+    },
+    /// Not planned, and why.
+    Refused(String),
+}
+
+/// One policy's plan from the shared start.
+pub struct PlanRun {
+    /// The planning policy.
+    pub kind: PolicyKind,
+    /// The theta planned with (set once known).
+    pub theta: Option<Vec<f64>>,
+    /// Where theta came from.
+    pub origin: Option<ThetaOrigin>,
+    /// Whether theta is viable (every component < 0, not diverged);
+    /// `None` until known.
+    pub viable: Option<bool>,
+    /// The plan's state.
+    pub state: PlanState,
+    /// Compute time spent planning (Table 3's "Comp. time"), in s,
+    /// measured around the `Rollout::step` calls across frames.
+    pub plan_s: f64,
+    /// Which learning job's theta it waits for (`None`: theta given).
+    learn_index: Option<usize>,
+}
+
+impl PlanRun {
+    /// The trajectory so far (while planning) or in full.
+    pub fn trajectory(&self) -> Option<&Trajectory> {
+        match &self.state {
+            PlanState::Planning(r) => Some(r.trajectory()),
+            PlanState::Done { trajectory, .. } => Some(trajectory),
+            _ => None,
+        }
+    }
+}
+
+/// Where the panel's plans take their theta from.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ThetaPlan {
+    /// Each axial policy learns its own theta (as in Table 3); Discrete,
+    /// HOOT and HOO plan with the Convex Sum theta (one of their learning
+    /// iterations takes too long for a frame).
+    LearnEach { seed: u64 },
+    /// Every policy plans with the Learner panel's theta, on its task.
+    Given(Box<LearnedTheta>),
+}
+
+/// All the work for one set of settings.
+pub struct CargoRuns {
+    /// The task the plans run on.
+    pub task: CargoTask,
+    /// The start state (at rest, load hanging).
+    pub start: Vec<f64>,
+    learn_jobs: Vec<LearnJob>,
+    /// One per shown policy, in the order asked.
+    pub runs: Vec<PlanRun>,
+    params: CargoExperimentParams,
+}
+
+/// The policy whose theta a non-axial policy borrows when learning here.
+pub const BORROWED_FROM: PolicyKind = PolicyKind::ConvexSum;
+
+impl CargoRuns {
+    /// Sets up the work; refuses invalid settings with the core's reason.
+    pub fn new(kinds: &[PolicyKind], start_m: [f64; 3], theta: &ThetaPlan) -> Result<Self, String> {
+        if kinds.is_empty() {
+            return Err("choose at least one policy".into());
+        }
+        let mut params = CargoExperimentParams {
+            start: crate::experiment::cargo::StartRule::Fixed(start_m),
+            ..CargoExperimentParams::default()
+        };
+        if let ThetaPlan::Given(learned) = theta {
+            params.task = learned.task.clone();
+        }
+        params.validate().map_err(|e| e.0)?;
+        let task = params.task().map_err(|e| e.0)?;
+        let start = params.start_state(0);
+        let mut learn_jobs: Vec<LearnJob> = Vec::new();
+        let mut runs = Vec::new();
+        for &kind in kinds {
+            let run = match theta {
+                ThetaPlan::Given(learned) => PlanRun {
+                    kind,
+                    theta: Some(learned.theta.clone()),
+                    origin: Some(ThetaOrigin::LearnerPanel(learned.clone())),
+                    viable: Some(learned.viable),
+                    state: if matches!(learned.status, LearnStatus::Diverged(_)) {
+                        PlanState::Refused("the Learner panel's run diverged: not planned".into())
+                    } else {
+                        PlanState::Waiting
+                    },
+                    plan_s: 0.0,
+                    learn_index: None,
+                },
+                ThetaPlan::LearnEach { seed } => {
+                    let learn_with = if kind.is_axial() { kind } else { BORROWED_FROM };
+                    let index = match learn_jobs.iter().position(|j| j.policy == learn_with) {
+                        Some(i) => i,
+                        None => {
+                            let learner = Learner::new(
+                                task.clone(),
+                                params.policy(learn_with),
+                                params.learn.clone(),
+                                *seed,
+                            )
+                            .map_err(|e| e.0)?;
+                            learn_jobs.push(LearnJob {
+                                policy: learn_with,
+                                seed: *seed,
+                                learner,
+                                compute_s: 0.0,
+                            });
+                            learn_jobs.len() - 1
+                        }
+                    };
+                    PlanRun {
+                        kind,
+                        theta: None,
+                        origin: None,
+                        viable: None,
+                        state: PlanState::Waiting,
+                        plan_s: 0.0,
+                        learn_index: Some(index),
+                    }
+                }
+            };
+            runs.push(run);
+        }
+        Ok(Self {
+            task,
+            start,
+            learn_jobs,
+            runs,
+            params,
+        })
+    }
+
+    /// Whether every plan is done or refused.
+    pub fn is_finished(&self) -> bool {
+        self.runs
+            .iter()
+            .all(|r| matches!(r.state, PlanState::Done { .. } | PlanState::Refused(_)))
+    }
+
+    /// A line on what is being done, or `None` when finished.
+    pub fn progress(&self) -> Option<String> {
+        if let Some(job) = self.learn_jobs.iter().find(|j| !j.learner.is_finished()) {
+            return Some(format!(
+                "Learning θ with {} (seed {}): iteration {} / {}",
+                job.policy.label(),
+                job.seed,
+                job.learner.iteration(),
+                job.learner.params().max_iterations
+            ));
+        }
+        self.runs.iter().find_map(|r| match &r.state {
+            PlanState::Planning(rollout) => Some(format!(
+                "Planning with {}: {:.1} s planned",
+                r.kind.label(),
+                rollout.trajectory().duration_s()
+            )),
+            _ => None,
+        })
+    }
+
+    /// Learning time of the theta a run used, in s.
+    pub fn learn_s(&self, run: &PlanRun) -> Option<f64> {
+        run.learn_index.map(|i| self.learn_jobs[i].compute_s)
+    }
+
+    /// Does work until `budget` is spent or all is done; at least one
+    /// learner iteration or a few rollout steps run per call.
+    pub fn work(&mut self, budget: Duration) {
+        let start = Instant::now();
+        while !self.is_finished() && start.elapsed() < budget {
+            if let Some(job) = self
+                .learn_jobs
+                .iter_mut()
+                .find(|j| !j.learner.is_finished())
+            {
+                let t0 = Instant::now();
+                job.learner.step();
+                job.compute_s += t0.elapsed().as_secs_f64();
+                continue;
+            }
+            self.advance_plans(start, budget);
+        }
+    }
+
+    /// Starts the waiting plans whose theta is known and steps the first
+    /// unfinished one.
+    fn advance_plans(&mut self, start: Instant, budget: Duration) {
+        for run in &mut self.runs {
+            if !matches!(run.state, PlanState::Waiting) {
+                continue;
+            }
+            if let Some(i) = run.learn_index {
+                let job = &self.learn_jobs[i];
+                run.theta = Some(job.learner.theta().to_vec());
+                run.viable = Some(job.learner.viable());
+                run.origin = Some(ThetaOrigin::LearnedHere {
+                    policy: job.policy,
+                    seed: job.seed,
+                });
+                if let LearnStatus::Diverged(reason) = job.learner.status() {
+                    run.state =
+                        PlanState::Refused(format!("learning diverged ({reason}): not planned"));
+                    continue;
+                }
+            }
+            let theta = run.theta.clone().unwrap_or_default();
+            run.state = match Rollout::new(
+                self.task.clone(),
+                self.params.policy(run.kind),
+                theta,
+                self.start.clone(),
+                self.params.rollout.clone(),
+                0,
+            ) {
+                Ok(rollout) => PlanState::Planning(Box::new(rollout)),
+                Err(e) => PlanState::Refused(e.0),
+            };
+        }
+        let Some(run) = self
+            .runs
+            .iter_mut()
+            .find(|r| matches!(r.state, PlanState::Planning(_)))
+        else {
+            return;
+        };
+        let PlanState::Planning(rollout) = &mut run.state else {
+            return;
+        };
+        while !rollout.is_finished() && start.elapsed() < budget {
+            let t0 = Instant::now();
+            for _ in 0..STEPS_PER_CHECK {
+                if rollout.step().is_none() {
+                    break;
+                }
+            }
+            run.plan_s += t0.elapsed().as_secs_f64();
+        }
+        if rollout.is_finished() {
+            let trajectory = rollout.trajectory().clone();
+            let metrics = CargoMetrics::of(&trajectory);
+            run.state = PlanState::Done {
+                trajectory,
+                metrics,
+            };
+        }
+    }
+}

@@ -1,0 +1,341 @@
+//! The Learner panel: CAFVI, Algorithm 1 (Sec. 3.3), on the cargo delivery
+//! task (Sec. 4.2), one iteration at a time. Run, pause, single step and
+//! reset; the learning curve (the mean new estimate `v_s` of line 10, as in
+//! Fig. 5b, on a log scale) and theta's components over the iterations; and
+//! the viability verdict of Theorem 3.2 / Sec. 3.4 (every theta component
+//! negative) shown large, with divergence reported.
+//!
+//! The learner is the core's [`Learner`]; this panel only calls
+//! [`Learner::step`] within a per-frame time budget, so the browser stays
+//! smooth.
+
+use super::fields::refusal_ui;
+use super::learned_theta::{LearnedTheta, SharedTheta};
+use super::learner_controls::{learner_controls_ui, LearnerSettings};
+use super::learner_plots::{learning_curve_ui, theta_plot_ui};
+use super::{Nav, Panel};
+use crate::learn::{LearnStatus, Learner};
+use crate::task::cargo::CargoTask;
+use crate::task::Task;
+use web_time::{Duration, Instant};
+
+/// The time learner steps may take per frame (one iteration always runs).
+pub const FRAME_BUDGET: Duration = Duration::from_millis(8);
+
+/// The label of the iteration count: `"Iteration 12 / 300"` (tests read it).
+pub fn iteration_label(iteration: usize, max: usize) -> String {
+    format!("Iteration {iteration} / {max}")
+}
+
+/// The Learner panel.
+pub struct LearnerPanel {
+    settings: LearnerSettings,
+    /// Where the current theta is handed to the Cargo delivery panel.
+    shared: SharedTheta,
+    learner: Option<Learner<CargoTask>>,
+    /// The settings the learner was built from.
+    built_from: Option<LearnerSettings>,
+    /// Why the settings cannot be learned with.
+    error: Option<String>,
+    running: bool,
+    /// The fit residual per iteration.
+    residuals: Vec<f64>,
+    /// Compute time spent in `Learner::step`, in s.
+    compute_s: f64,
+    /// The slowest single iteration, in s.
+    slowest_iteration_s: f64,
+}
+
+impl LearnerPanel {
+    /// A panel that publishes its theta into `shared`.
+    pub fn new(shared: SharedTheta) -> Self {
+        Self {
+            settings: LearnerSettings::default(),
+            shared,
+            learner: None,
+            built_from: None,
+            error: None,
+            running: false,
+            residuals: Vec::new(),
+            compute_s: 0.0,
+            slowest_iteration_s: 0.0,
+        }
+    }
+
+    /// Rebuilds the learner (theta = 0, iteration 0) when the settings that
+    /// define it changed since it was built.
+    fn sync(&mut self) {
+        let stale = match &self.built_from {
+            Some(built) => built.run_key() != self.settings.run_key(),
+            None => true,
+        };
+        if stale {
+            self.reset();
+        }
+    }
+
+    /// A fresh learner at iteration 0 from the current settings.
+    fn reset(&mut self) {
+        self.running = false;
+        self.residuals.clear();
+        self.compute_s = 0.0;
+        self.slowest_iteration_s = 0.0;
+        self.built_from = Some(self.settings.clone());
+        let built = self.settings.panel_check().and_then(|()| {
+            let task = CargoTask::new(self.settings.task.clone()).map_err(|e| e.0)?;
+            let policy = crate::policy::Policy::new(self.settings.policy);
+            Learner::new(
+                task,
+                policy,
+                self.settings.learn.clone(),
+                self.settings.seed,
+            )
+            .map_err(|e| e.0)
+        });
+        match built {
+            Ok(learner) => {
+                self.learner = Some(learner);
+                self.error = None;
+            }
+            Err(reason) => {
+                self.learner = None;
+                self.error = Some(reason);
+            }
+        }
+        self.publish();
+    }
+
+    /// One iteration, timed; returns whether one was done.
+    fn step_once(&mut self) -> bool {
+        let Some(learner) = &mut self.learner else {
+            return false;
+        };
+        let start = Instant::now();
+        let step = learner.step();
+        let took = start.elapsed().as_secs_f64();
+        match step {
+            Some(step) => {
+                self.compute_s += took;
+                self.slowest_iteration_s = self.slowest_iteration_s.max(took);
+                self.residuals.push(step.residual);
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// Hands the current theta to the Cargo delivery panel.
+    fn publish(&self) {
+        let value = self.learner.as_ref().map(|l| LearnedTheta {
+            theta: l.theta().to_vec(),
+            policy: self.settings.policy,
+            seed: self.settings.seed,
+            iteration: l.iteration(),
+            status: l.status().clone(),
+            viable: l.viable(),
+            task: self.settings.task.clone(),
+        });
+        *self.shared.borrow_mut() = value;
+    }
+
+    fn finished(&self) -> bool {
+        self.learner.as_ref().is_none_or(|l| l.is_finished())
+    }
+
+    fn buttons_ui(&mut self, ui: &mut egui::Ui) {
+        let can_step = !self.finished();
+        ui.horizontal(|ui| {
+            if self.running {
+                if ui.button("Pause").clicked() {
+                    self.running = false;
+                }
+            } else if ui.add_enabled(can_step, egui::Button::new("Run")).clicked() {
+                self.running = true;
+            }
+            if ui
+                .add_enabled(can_step && !self.running, egui::Button::new("Step"))
+                .clicked()
+                && self.step_once()
+            {
+                self.publish();
+            }
+            if ui.button("Reset").clicked() {
+                self.reset();
+            }
+        });
+    }
+
+    fn status_ui(&self, ui: &mut egui::Ui, learner: &Learner<CargoTask>) {
+        let max = learner.params().max_iterations;
+        ui.horizontal(|ui| {
+            ui.label(egui::RichText::new(iteration_label(learner.iteration(), max)).strong());
+            ui.separator();
+            ui.label(match learner.status() {
+                LearnStatus::Running if self.running => "running".to_owned(),
+                LearnStatus::Running => "paused".to_owned(),
+                LearnStatus::Converged => "stopped: converged (|Δθ| < ε|θ|)".to_owned(),
+                LearnStatus::MaxIterations => "stopped: iteration cap reached".to_owned(),
+                LearnStatus::Diverged(_) => "stopped: diverged".to_owned(),
+            });
+            if learner.iteration() > 0 {
+                ui.separator();
+                ui.label(format!(
+                    "{:.1} ms / iteration (mean), {:.1} ms slowest, {:.2} s computing",
+                    1e3 * self.compute_s / learner.iteration() as f64,
+                    1e3 * self.slowest_iteration_s,
+                    self.compute_s
+                ));
+            }
+        });
+    }
+
+    fn theta_ui(ui: &mut egui::Ui, learner: &Learner<CargoTask>) {
+        let names = learner.task().basis().names();
+        ui.horizontal_wrapped(|ui| {
+            ui.label("θ =");
+            for (name, t) in names.iter().zip(learner.theta()) {
+                let text = format!("{t:.4} · {name}");
+                if *t < 0.0 {
+                    ui.label(text);
+                } else {
+                    ui.colored_label(ui.visuals().warn_fg_color, format!("{text} (≥ 0)"));
+                }
+            }
+        });
+    }
+}
+
+/// The verdict of Theorem 3.2 (Sec. 3.4: "when the learning fails to
+/// succeed, the controller is not viable"), large.
+pub fn verdict_ui(ui: &mut egui::Ui, learner: &Learner<CargoTask>) {
+    let size = 26.0;
+    if let LearnStatus::Diverged(reason) = learner.status() {
+        ui.label(
+            egui::RichText::new("DIVERGED — not viable")
+                .size(size)
+                .strong()
+                .color(ui.visuals().error_fg_color),
+        );
+        ui.colored_label(
+            ui.visuals().error_fg_color,
+            format!("{reason}. This θ must not be planned with."),
+        );
+    } else if learner.viable() {
+        ui.label(
+            egui::RichText::new("VIABLE: every θ component < 0")
+                .size(size)
+                .strong()
+                .color(super::palette::BLUISH_GREEN),
+        );
+    } else {
+        let text = if learner.iteration() == 0 {
+            "NOT VIABLE (yet): θ = 0"
+        } else {
+            "NOT VIABLE: some θ component ≥ 0"
+        };
+        ui.label(
+            egui::RichText::new(text)
+                .size(size)
+                .strong()
+                .color(ui.visuals().warn_fg_color),
+        );
+    }
+}
+
+impl Panel for LearnerPanel {
+    fn name(&self) -> &'static str {
+        "Learner"
+    }
+
+    fn id(&self) -> &'static str {
+        "learner"
+    }
+
+    fn logic(&mut self, ctx: &egui::Context) {
+        self.sync();
+        if !self.running {
+            return;
+        }
+        if self.finished() {
+            self.running = false;
+            return;
+        }
+        let start = Instant::now();
+        let mut stepped = false;
+        for _ in 0..self.settings.iterations_per_frame.max(1) {
+            if !self.step_once() {
+                break;
+            }
+            stepped = true;
+            if start.elapsed() >= FRAME_BUDGET {
+                break;
+            }
+        }
+        if stepped {
+            self.publish();
+        }
+        if self.finished() {
+            self.running = false;
+        }
+        ctx.request_repaint();
+    }
+
+    fn controls_ui(&mut self, ui: &mut egui::Ui) {
+        learner_controls_ui(ui, &mut self.settings);
+    }
+
+    fn content_ui(&mut self, ui: &mut egui::Ui, nav: &mut Nav<'_>) {
+        ui.heading("CAFVI, Algorithm 1, on the cargo delivery task");
+        ui.label(
+            "Each iteration samples n_s states, chooses each state's input with the policy from \
+             3 d_u samples of Q (lines 6-8), makes one transition (line 9) and fits θ by least \
+             squares to v = ρ + γ θ^T F(x') (lines 10-12). Changing a setting starts again from θ = 0.",
+        );
+        self.sync();
+        self.buttons_ui(ui);
+        if let Some(reason) = &self.error {
+            refusal_ui(ui, reason);
+        }
+        let Some(learner) = &self.learner else {
+            return;
+        };
+        self.status_ui(ui, learner);
+        verdict_ui(ui, learner);
+        Self::theta_ui(ui, learner);
+        ui.horizontal(|ui| {
+            if learner.iteration() > 0 && !matches!(learner.status(), LearnStatus::Diverged(_)) {
+                if ui.button("Plan with this θ in Cargo delivery »").clicked() {
+                    self.publish();
+                    nav.request("Cargo delivery");
+                }
+                if !learner.viable() {
+                    ui.colored_label(
+                        ui.visuals().warn_fg_color,
+                        "the plan will be labelled as made with a non-viable controller",
+                    );
+                }
+            }
+        });
+        ui.separator();
+        let log = self.settings.log_scale;
+        let height = ((ui.available_height() - 30.0) / 2.0).max(140.0);
+        learning_curve_ui(ui, learner.curve(), &self.residuals, log, height);
+        theta_plot_ui(
+            ui,
+            learner.theta_history(),
+            &learner.task().basis().names(),
+            log,
+            height,
+        );
+    }
+
+    fn save_settings(&self) -> Option<serde_json::Value> {
+        serde_json::to_value(&self.settings).ok()
+    }
+
+    fn load_settings(&mut self, settings: serde_json::Value) -> Result<(), String> {
+        self.settings = serde_json::from_value(settings).map_err(|e| e.to_string())?;
+        self.built_from = None;
+        Ok(())
+    }
+}

@@ -1,0 +1,271 @@
+//! The Learner and Cargo delivery panels driven through egui_kittest: Step,
+//! Run, Pause and Reset change the iteration count shown as they should;
+//! bad parameters are refused with the core's reason; the viability verdict
+//! is shown; the Cargo delivery panel plans, plays and pauses, and labels a
+//! plan made with a non-viable theta.
+//!
+//! Run with `cargo test --features ui-tests --test ui_learner`.
+#![cfg(feature = "gui")]
+
+use cafvi_lab::app::learned_theta::{LearnedTheta, SharedTheta};
+use cafvi_lab::app::{panels, CargoPanel, LabApp, Panel, StartUp};
+use cafvi_lab::learn::LearnStatus;
+use cafvi_lab::policy::PolicyKind;
+use cafvi_lab::task::cargo::CargoTaskParams;
+use egui_kittest::kittest::{NodeT, Queryable};
+use egui_kittest::Harness;
+
+fn harness_with(panels: Vec<Box<dyn Panel>>, start: StartUp) -> Harness<'static, LabApp> {
+    let mut harness = Harness::builder()
+        .with_size([1280.0, 900.0])
+        .with_pixels_per_point(1.0)
+        .wgpu()
+        .build_eframe(move |_cc| LabApp::from_start(panels, start));
+    harness.step();
+    harness
+}
+
+fn open(hash: &str) -> Harness<'static, LabApp> {
+    let start = StartUp {
+        url_hash: Some(hash.to_owned()),
+        ..StartUp::default()
+    };
+    harness_with(panels(), start)
+}
+
+/// Every accessible label or text (a plain label's text is its value), in
+/// the order drawn.
+fn labels(harness: &Harness<'_, LabApp>) -> Vec<String> {
+    harness
+        .root()
+        .children_recursive()
+        .filter_map(|node| {
+            let node = node.accesskit_node();
+            node.label().or_else(|| node.value()).map(|l| l.to_string())
+        })
+        .collect()
+}
+
+/// The first label starting with `prefix`.
+fn label_starting(harness: &Harness<'_, LabApp>, prefix: &str) -> String {
+    labels(harness)
+        .into_iter()
+        .find(|l| l.starts_with(prefix))
+        .unwrap_or_else(|| panic!("no label starts with {prefix:?}"))
+}
+
+/// The iteration count shown ("Iteration 12 / 300").
+fn iteration(harness: &Harness<'_, LabApp>) -> usize {
+    let label = label_starting(harness, "Iteration ");
+    label["Iteration ".len()..]
+        .split(" / ")
+        .next()
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("unreadable iteration count {label:?}"))
+}
+
+/// The playback time shown ("t = 1.23 s of 9.61 s").
+fn playback_time(harness: &Harness<'_, LabApp>) -> f64 {
+    let label = label_starting(harness, "t = ");
+    label["t = ".len()..]
+        .split(' ')
+        .next()
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("unreadable time {label:?}"))
+}
+
+fn click(harness: &mut Harness<'_, LabApp>, label: &str) {
+    harness.get_by_label(label).click();
+    harness.step();
+}
+
+fn steps(harness: &mut Harness<'_, LabApp>, n: usize) {
+    for _ in 0..n {
+        harness.step();
+    }
+}
+
+#[test]
+fn step_adds_one_iteration_and_reset_returns_to_zero() {
+    let mut h = open("learner");
+    assert_eq!(iteration(&h), 0);
+    assert!(labels(&h).iter().any(|l| l == "NOT VIABLE (yet): θ = 0"));
+    click(&mut h, "Step");
+    h.step();
+    assert_eq!(iteration(&h), 1, "one click on Step is one iteration");
+    click(&mut h, "Step");
+    h.step();
+    assert_eq!(iteration(&h), 2);
+    let verdict = labels(&h).into_iter().find(|l| {
+        l.starts_with("VIABLE") || l.starts_with("NOT VIABLE") || l.starts_with("DIVERGED")
+    });
+    assert!(verdict.is_some(), "a verdict is shown after learning");
+    click(&mut h, "Reset");
+    h.step();
+    assert_eq!(iteration(&h), 0, "Reset goes back to theta = 0");
+}
+
+#[test]
+fn run_increases_the_count_and_pause_stops_it() {
+    let mut h = open("learner");
+    click(&mut h, "Run");
+    steps(&mut h, 4);
+    let running = iteration(&h);
+    assert!(running >= 2, "Run did {running} iterations in 4 frames");
+    click(&mut h, "Pause");
+    let paused = iteration(&h);
+    steps(&mut h, 5);
+    assert_eq!(iteration(&h), paused, "nothing is learned while paused");
+    assert!(paused >= running);
+    // Step works again once paused.
+    click(&mut h, "Step");
+    h.step();
+    assert_eq!(iteration(&h), paused + 1);
+}
+
+#[test]
+fn bad_parameters_are_refused_with_the_reason() {
+    let cases = [
+        (r#"{"learn": {"gamma": 1.0}}"#, "gamma must be in [0, 1)"),
+        (r#"{"learn": {"n_s": 0}}"#, "n_s must be in"),
+        (r#"{"learn": {"n_s": 2000000}}"#, "states this panel holds"),
+        (
+            r#"{"learn": {"max_iterations": 0}}"#,
+            "max_iterations must be in",
+        ),
+        (r#"{"task": {"model": {"dt_s": -0.02}}}"#, "dt_s must be in"),
+        (
+            r#"{"task": {"reward": {"swing": -1.0}}}"#,
+            "reward weight swing",
+        ),
+        (
+            r#"{"task": {"sampling": {"swing_rad": 2.0}}}"#,
+            "sampling swing_rad",
+        ),
+        (
+            r#"{"task": {"model": {"cable_length_m": 1e9}}}"#,
+            "cable_length_m must be in",
+        ),
+    ];
+    for (settings, reason) in cases {
+        let stored =
+            format!(r#"{{"version": 1, "panel": "learner", "panels": {{"learner": {settings}}}}}"#);
+        let start = StartUp {
+            stored_state: Some(stored),
+            url_hash: Some("learner".into()),
+        };
+        let mut h = harness_with(panels(), start);
+        h.step();
+        let refusal = labels(&h).into_iter().find(|l| l.starts_with("Refused: "));
+        let refusal = refusal.unwrap_or_else(|| panic!("{settings} was not refused"));
+        assert!(
+            refusal.contains(reason),
+            "{settings}: {refusal:?} lacks {reason:?}"
+        );
+        assert!(
+            h.query_by_label_contains("Iteration ").is_none(),
+            "no learner for {settings}"
+        );
+    }
+}
+
+/// A theta a large fixed state set learned (SPEC section 3: a 9.64 s
+/// trajectory from (-2, -2, 1) with Convex Sum), or with the velocity
+/// weight's sign flipped (not viable).
+fn given(viable: bool) -> SharedTheta {
+    let theta_v = if viable { -0.218 } else { 0.218 };
+    let learned = LearnedTheta {
+        theta: vec![-16.41, theta_v, -49.5, -0.131],
+        policy: PolicyKind::ConvexSum,
+        seed: 1,
+        iteration: 300,
+        status: LearnStatus::MaxIterations,
+        viable,
+        task: CargoTaskParams::default(),
+    };
+    std::rc::Rc::new(std::cell::RefCell::new(Some(learned)))
+}
+
+fn cargo_with(shared: SharedTheta) -> Harness<'static, LabApp> {
+    let start = StartUp {
+        url_hash: Some("cargo".into()),
+        ..StartUp::default()
+    };
+    let mut h = harness_with(vec![Box::new(CargoPanel::new(shared))], start);
+    click(&mut h, "the Learner panel's θ");
+    h
+}
+
+/// Frames until nothing is being learned or planned.
+fn until_planned(h: &mut Harness<'_, LabApp>) {
+    for _ in 0..400 {
+        h.step();
+        let busy = labels(h)
+            .iter()
+            .any(|l| l.starts_with("Planning with") || l.starts_with("Learning θ"));
+        if !busy {
+            return;
+        }
+    }
+    panic!("still planning after 400 frames");
+}
+
+#[test]
+fn the_cargo_panel_plays_pauses_and_scrubs_back() {
+    let mut h = cargo_with(given(true));
+    until_planned(&mut h);
+    let shown = labels(&h);
+    assert!(
+        shown.iter().any(|l| l == "yes"),
+        "a plan reached the goal set: {shown:?}"
+    );
+    assert!(!shown.iter().any(|l| l.contains("NON-VIABLE")));
+    click(&mut h, "Rewind");
+    if h.query_by_label("Pause").is_some() {
+        click(&mut h, "Pause");
+        click(&mut h, "Rewind");
+    }
+    assert_eq!(playback_time(&h), 0.0);
+    click(&mut h, "Play");
+    steps(&mut h, 5);
+    let playing = playback_time(&h);
+    assert!(playing > 0.0, "time advances while playing");
+    click(&mut h, "Pause");
+    let paused = playback_time(&h);
+    steps(&mut h, 5);
+    assert_eq!(playback_time(&h), paused, "time stands while paused");
+    assert!(paused >= playing);
+}
+
+#[test]
+fn a_plan_with_a_non_viable_theta_is_labelled() {
+    let mut h = cargo_with(given(false));
+    until_planned(&mut h);
+    let shown = labels(&h);
+    assert!(
+        shown
+            .iter()
+            .any(|l| l.contains("planned with a NON-VIABLE controller")),
+        "{shown:?}"
+    );
+    assert!(shown.iter().any(|l| l.starts_with("NOT viable")));
+}
+
+#[test]
+fn a_bad_start_is_refused() {
+    let stored =
+        r#"{"version": 1, "panel": "cargo", "panels": {"cargo": {"start_m": [1e9, 0.0, 0.0]}}}"#;
+    let start = StartUp {
+        stored_state: Some(stored.into()),
+        url_hash: Some("cargo".into()),
+    };
+    let mut h = harness_with(panels(), start);
+    h.step();
+    let refusal = labels(&h).into_iter().find(|l| l.starts_with("Refused: "));
+    assert!(
+        refusal
+            .as_deref()
+            .is_some_and(|r| r.contains("start position")),
+        "{refusal:?}"
+    );
+}
