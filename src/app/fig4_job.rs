@@ -5,6 +5,11 @@
 //! `performance.now()` on wasm32), a few batches per frame within a budget.
 //! A dimension whose single decision would not fit in a frame's budget is
 //! skipped, with the reason, and so are the larger ones of that policy.
+//!
+//! A browser's clock is coarse (Chromium's `performance.now()` ticks in
+//! steps of about 0.1 ms without cross-origin isolation), so a batch is
+//! grown until it takes [`BATCH_TIME`]; shorter batches only calibrate its
+//! size and are not reported.
 
 use crate::experiment::fig4::{self, RankOneQuadratic};
 use crate::policy::{InputBox, PolicyKind, PolicyParams};
@@ -18,8 +23,12 @@ const PROBLEMS: usize = 8;
 const MEASURE_TIME: Duration = Duration::from_millis(20);
 /// Batches per measurement at least (the reported time is their median).
 const MIN_BATCHES: usize = 5;
-/// A batch is grown until it takes about this long.
-const BATCH_TIME: Duration = Duration::from_micros(500);
+/// A batch is grown until it takes at least this long: twenty ticks of a
+/// browser's coarsest clock.
+pub const BATCH_TIME: Duration = Duration::from_millis(2);
+/// The largest batch, so that even a clock that never ticks cannot make a
+/// batch run for long.
+const MAX_BATCH: u64 = 1 << 20;
 
 /// Where one (policy, d_u) measurement stands.
 #[derive(Clone, Debug, PartialEq)]
@@ -49,7 +58,10 @@ pub struct Measurement {
     /// Where it stands.
     pub status: Status,
     batches: Vec<f64>,
+    /// Time of the reported batches.
     measured: Duration,
+    /// Time of all batches, calibration included.
+    spent: Duration,
     batch_size: u64,
 }
 
@@ -116,6 +128,7 @@ impl Fig4Job {
                 status: Status::Waiting,
                 batches: Vec::new(),
                 measured: Duration::ZERO,
+                spent: Duration::ZERO,
                 batch_size: 1,
             })
             .collect();
@@ -172,67 +185,78 @@ impl Fig4Job {
     pub fn step(&mut self) -> bool {
         let start = Instant::now();
         let budget = self.plan.frame_budget;
-        // At least one batch per frame, so that any budget makes progress.
+        let mut first = true;
         while !self.is_done() {
-            self.advance(budget.saturating_sub(start.elapsed()));
-            if start.elapsed() >= budget {
+            let left = budget.saturating_sub(start.elapsed());
+            if !self.advance(left, first) || start.elapsed() >= budget {
                 break;
             }
+            first = false;
         }
         self.is_done()
     }
 
-    /// One batch of the current measurement, or its start or skip.
-    fn advance(&mut self, left: Duration) {
+    /// Starts the current measurement, or skips it with the reason.
+    fn start_current(&mut self) {
         let index = self.current;
-        if self.measurements[index].status == Status::Waiting {
-            let kind = self.measurements[index].kind;
-            let earlier_skip = self.measurements[..index]
-                .iter()
-                .any(|p| p.kind == kind && matches!(p.status, Status::Skipped(_)));
-            let budget_s = self.plan.frame_budget.as_secs_f64();
-            let reason = if earlier_skip {
-                Some("a smaller d_u was already over the frame budget".to_owned())
-            } else {
-                self.predicted_s(index).filter(|&t| t > budget_s).map(|t| {
-                    format!(
-                        "one decision: about {:.0} ms, over the {:.0} ms frame budget",
-                        t * 1e3,
-                        budget_s * 1e3
-                    )
-                })
-            };
-            if let Some(reason) = reason {
-                self.measurements[index].status = Status::Skipped(reason);
-                self.current += 1;
-                return;
-            }
-            let d_u = self.measurements[index].d_u;
-            match (0..PROBLEMS)
-                .map(|_| fig4::problem(d_u, &mut self.rng))
-                .collect::<Result<Vec<_>, _>>()
-            {
-                Ok(problems) => self.problems = problems,
-                Err(e) => {
-                    self.measurements[index].status = Status::Skipped(e.to_string());
-                    self.current += 1;
-                    return;
-                }
-            }
-            self.next_problem = 0;
-            self.measurements[index].status = Status::Measuring;
+        let kind = self.measurements[index].kind;
+        let earlier_skip = self.measurements[..index]
+            .iter()
+            .any(|p| p.kind == kind && matches!(p.status, Status::Skipped(_)));
+        let budget_s = self.plan.frame_budget.as_secs_f64();
+        let reason = if earlier_skip {
+            Some("a smaller d_u was already over the frame budget".to_owned())
+        } else {
+            self.predicted_s(index).filter(|&t| t > budget_s).map(|t| {
+                format!(
+                    "one decision: about {:.0} ms, over the {:.0} ms frame budget",
+                    t * 1e3,
+                    budget_s * 1e3
+                )
+            })
+        };
+        if let Some(reason) = reason {
+            self.measurements[index].status = Status::Skipped(reason);
+            self.current += 1;
+            return;
         }
+        let d_u = self.measurements[index].d_u;
+        match (0..PROBLEMS)
+            .map(|_| fig4::problem(d_u, &mut self.rng))
+            .collect::<Result<Vec<_>, _>>()
+        {
+            Ok(problems) => {
+                self.problems = problems;
+                self.next_problem = 0;
+                self.measurements[index].status = Status::Measuring;
+            }
+            Err(e) => {
+                self.measurements[index].status = Status::Skipped(e.to_string());
+                self.current += 1;
+            }
+        }
+    }
 
-        // A batch that fits in what is left of the frame.
-        let predicted = self.predicted_s(index).or_else(|| {
-            let m = &self.measurements[index];
-            (m.decisions > 0).then(|| m.measured.as_secs_f64() / m.decisions as f64)
-        });
+    /// One batch of the current measurement (or its start or skip). A batch
+    /// that would overrun what is `left` of the frame waits for the next
+    /// frame, unless it is the frame's `first`; returns whether it ran.
+    fn advance(&mut self, left: Duration, first: bool) -> bool {
+        if self.measurements[self.current].status == Status::Waiting {
+            self.start_current();
+            return true;
+        }
+        let index = self.current;
         let m = &self.measurements[index];
-        let fits = predicted
-            .map_or(1, |t| (left.as_secs_f64() / t.max(1e-9)) as u64)
-            .max(1);
-        let n = m.batch_size.min(fits);
+        let per_decision = if m.decisions > 0 {
+            Some(m.spent.as_secs_f64() / m.decisions as f64)
+        } else {
+            self.predicted_s(index)
+        };
+        let fits = per_decision.map_or(u64::MAX, |t| (left.as_secs_f64() / t.max(1e-9)) as u64);
+        if fits < m.batch_size && !first {
+            return false;
+        }
+        let n = m.batch_size.min(fits).max(1);
         let kind = m.kind;
         let mut samples = 0;
         let begin = Instant::now();
@@ -246,17 +270,30 @@ impl Fig4Job {
         let m = &mut self.measurements[index];
         m.samples = Some(samples);
         m.decisions += n;
-        m.measured += took;
-        m.batches.push(took.as_secs_f64() / n as f64);
-        if took < BATCH_TIME {
-            m.batch_size = m.batch_size.saturating_mul(2);
+        m.spent += took;
+        let full_size = n == m.batch_size;
+        if took < BATCH_TIME && full_size && m.batch_size < MAX_BATCH {
+            // Too short to time on a coarse clock: a calibration batch.
+            m.batch_size *= 2;
+            return true;
         }
-        if m.batches.len() >= MIN_BATCHES && m.measured >= MEASURE_TIME || m.batches.len() >= 1000 {
+        if took > Duration::ZERO {
+            m.measured += took;
+            m.batches.push(took.as_secs_f64() / n as f64);
+        }
+        if m.batches.len() >= MIN_BATCHES && m.measured >= MEASURE_TIME
+            || m.batches.len() >= 1000
+            || m.decisions >= 1000 * MAX_BATCH
+        {
             let mut times = std::mem::take(&mut m.batches);
             times.sort_by(f64::total_cmp);
-            m.status = Status::Done(times[times.len() / 2]);
+            m.status = match times.get(times.len() / 2) {
+                Some(&t) => Status::Done(t),
+                None => Status::Skipped("faster than the clock can time".to_owned()),
+            };
             self.current += 1;
         }
+        true
     }
 }
 

@@ -143,6 +143,7 @@ impl ScalingPanel {
                         .iter()
                         .filter(|m| m.kind == kind)
                         .filter_map(|m| Some([x_of(m.d_u), m.time_s()?.log10()]))
+                        .filter(|p| p[1].is_finite())
                         .collect();
                     if points.is_empty() {
                         continue;
