@@ -7,7 +7,7 @@
 //! Run with `cargo test --features ui-tests --test ui_learner`.
 #![cfg(feature = "gui")]
 
-use cafvi_lab::app::learned_theta::{LearnedTheta, SharedTheta};
+use cafvi_lab::app::learned_theta::{shared_with, LearnedTheta, SharedTheta};
 use cafvi_lab::app::{panels, CargoPanel, LabApp, Panel, StartUp};
 use cafvi_lab::learn::LearnStatus;
 use cafvi_lab::policy::PolicyKind;
@@ -174,7 +174,7 @@ fn bad_parameters_are_refused_with_the_reason() {
 /// weight's sign flipped (not viable).
 fn given(viable: bool) -> SharedTheta {
     let theta_v = if viable { -0.218 } else { 0.218 };
-    let learned = LearnedTheta {
+    shared_with(Some(LearnedTheta {
         theta: vec![-16.41, theta_v, -49.5, -0.131],
         policy: PolicyKind::ConvexSum,
         seed: 1,
@@ -182,8 +182,7 @@ fn given(viable: bool) -> SharedTheta {
         status: LearnStatus::MaxIterations,
         viable,
         task: CargoTaskParams::default(),
-    };
-    std::rc::Rc::new(std::cell::RefCell::new(Some(learned)))
+    }))
 }
 
 fn cargo_with(shared: SharedTheta) -> Harness<'static, LabApp> {
@@ -268,4 +267,67 @@ fn a_bad_start_is_refused() {
             .is_some_and(|r| r.contains("start position")),
         "{refusal:?}"
     );
+}
+
+#[test]
+fn divergence_is_shown_and_never_planned_with() {
+    // A divergence ratio just above 1 flags the second iteration's growth of
+    // |theta| as runaway (the core's rule, made to trip early).
+    let stored = r#"{"version": 1, "panel": "learner", "panels": {"learner": {"learn": {"divergence_ratio": 1.0001}}}}"#;
+    let start = StartUp {
+        stored_state: Some(stored.into()),
+        url_hash: Some("learner".into()),
+    };
+    let mut h = harness_with(panels(), start);
+    h.step();
+    click(&mut h, "Run");
+    steps(&mut h, 6);
+    let shown = labels(&h);
+    assert!(
+        shown.iter().any(|l| l == "DIVERGED — not viable"),
+        "{shown:?}"
+    );
+    assert!(shown.iter().any(|l| l.contains("must not be planned with")));
+    assert!(h
+        .query_by_label("Plan with this θ in Cargo delivery »")
+        .is_none());
+    assert!(
+        h.query_by_label("Run").is_some(),
+        "Run is shown (disabled) once stopped"
+    );
+
+    // The Cargo delivery panel refuses a diverged theta handed to it.
+    let shared = given(true);
+    if let Some(learned) = shared.borrow_mut().learned.as_mut() {
+        learned.status = LearnStatus::Diverged("runaway growth".into());
+        learned.viable = false;
+    }
+    let mut h = cargo_with(shared);
+    until_planned(&mut h);
+    let shown = labels(&h);
+    assert!(
+        shown.iter().any(|l| l.contains("diverged: not planned")),
+        "{shown:?}"
+    );
+}
+
+#[test]
+fn the_learners_theta_is_planned_with_in_the_cargo_panel() {
+    let mut h = open("learner");
+    for _ in 0..3 {
+        click(&mut h, "Step");
+    }
+    h.step();
+    assert_eq!(iteration(&h), 3);
+    click(&mut h, "Plan with this θ in Cargo delivery »");
+    h.step();
+    until_planned(&mut h);
+    let shown = labels(&h);
+    assert!(
+        shown
+            .iter()
+            .any(|l| l.starts_with("θ from the Learner panel (Convex Sum, seed 1, iteration 3")),
+        "the Cargo panel plans with the Learner's theta: {shown:?}"
+    );
+    assert!(shown.iter().any(|l| l.ends_with("(Learner panel's)")));
 }

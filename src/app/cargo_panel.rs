@@ -117,7 +117,7 @@ impl CargoPanel {
             source: s.source,
             seed: s.seed,
             learned: match s.source {
-                ThetaSource::LearnerPanel => self.shared.borrow().clone(),
+                ThetaSource::LearnerPanel => self.shared.borrow().learned.clone(),
                 ThetaSource::LearnHere => None,
             },
         }
@@ -126,6 +126,10 @@ impl CargoPanel {
     /// Starts new plans when the settings (or the Learner's theta, when
     /// planning with it) changed.
     fn sync(&mut self) {
+        let requested = std::mem::take(&mut self.shared.borrow_mut().plan_requested);
+        if requested {
+            self.settings.source = ThetaSource::LearnerPanel;
+        }
         let key = self.current_key();
         if self.key.as_ref() == Some(&key) {
             return;
@@ -249,7 +253,7 @@ impl CargoPanel {
             "the Learner panel's θ",
         );
         if s.source == ThetaSource::LearnerPanel {
-            match &*self.shared.borrow() {
+            match &self.shared.borrow().learned {
                 Some(l) => {
                     ui.small(l.describe());
                 }
@@ -318,7 +322,7 @@ impl Panel for CargoPanel {
             }
         }
         if self.playing {
-            let dt = f64::from(ctx.input(|i| i.stable_dt).min(0.1));
+            let dt = f64::from(ctx.input(|i| i.stable_dt).min(0.25));
             let end = self.end_s();
             self.t_s = (self.t_s + dt * self.settings.speed).min(end);
             let finished = self.runs.as_ref().is_none_or(CargoRuns::is_finished);

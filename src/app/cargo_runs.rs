@@ -14,8 +14,15 @@ use crate::task::cargo::{CargoMetrics, CargoTask};
 use crate::task::rollout::{Rollout, Trajectory};
 use web_time::{Duration, Instant};
 
-/// Rollout steps between two looks at the clock.
-const STEPS_PER_CHECK: usize = 10;
+/// Rollout steps between two looks at the clock: an axial decision takes
+/// `3 d_u + 1` samples, a baseline's thousands.
+fn steps_per_check(kind: PolicyKind) -> usize {
+    if kind.is_axial() {
+        10
+    } else {
+        1
+    }
+}
 
 /// Where a plan's theta comes from, for its label.
 #[derive(Clone, Debug, PartialEq)]
@@ -292,9 +299,10 @@ impl CargoRuns {
         let PlanState::Planning(rollout) = &mut run.state else {
             return;
         };
+        let per_check = steps_per_check(run.kind);
         while !rollout.is_finished() && start.elapsed() < budget {
             let t0 = Instant::now();
-            for _ in 0..STEPS_PER_CHECK {
+            for _ in 0..per_check {
                 if rollout.step().is_none() {
                     break;
                 }

@@ -40,5 +40,24 @@ impl LearnedTheta {
     }
 }
 
-/// The cell both panels share; `None` until the Learner panel hands one over.
-pub type SharedTheta = Rc<RefCell<Option<LearnedTheta>>>;
+/// What the Learner panel hands to the Cargo delivery panel.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Handover {
+    /// The Learner panel's current theta; `None` when it has no learner
+    /// (refused settings).
+    pub learned: Option<LearnedTheta>,
+    /// Set by the Learner panel's "Plan with this θ" button: the Cargo
+    /// delivery panel then switches to the Learner panel's theta and clears it.
+    pub plan_requested: bool,
+}
+
+/// The cell both panels share.
+pub type SharedTheta = Rc<RefCell<Handover>>;
+
+/// A shared cell holding `learned` (for tests and set-ups).
+pub fn shared_with(learned: Option<LearnedTheta>) -> SharedTheta {
+    Rc::new(RefCell::new(Handover {
+        learned,
+        plan_requested: false,
+    }))
+}

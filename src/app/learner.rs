@@ -135,7 +135,7 @@ impl LearnerPanel {
             viable: l.viable(),
             task: self.settings.task.clone(),
         });
-        *self.shared.borrow_mut() = value;
+        self.shared.borrow_mut().learned = value;
     }
 
     fn finished(&self) -> bool {
@@ -306,6 +306,7 @@ impl Panel for LearnerPanel {
             if learner.iteration() > 0 && !matches!(learner.status(), LearnStatus::Diverged(_)) {
                 if ui.button("Plan with this θ in Cargo delivery »").clicked() {
                     self.publish();
+                    self.shared.borrow_mut().plan_requested = true;
                     nav.request("Cargo delivery");
                 }
                 if !learner.viable() {
