@@ -221,14 +221,19 @@ impl CargoRuns {
                 job.learner.params().max_iterations
             ));
         }
-        self.runs.iter().find_map(|r| match &r.state {
-            PlanState::Planning(rollout) => Some(format!(
-                "Planning with {}: {:.1} s planned",
-                r.kind.label(),
-                rollout.trajectory().duration_s()
-            )),
-            _ => None,
-        })
+        let planning: Vec<String> = self
+            .runs
+            .iter()
+            .filter_map(|r| match &r.state {
+                PlanState::Planning(rollout) => Some(format!(
+                    "{} {:.1} s",
+                    r.kind.label(),
+                    rollout.trajectory().duration_s()
+                )),
+                _ => None,
+            })
+            .collect();
+        (!planning.is_empty()).then(|| format!("Planning with {}", planning.join(", ")))
     }
 
     /// Learning time of the theta a run used, in s.
@@ -289,11 +294,15 @@ impl CargoRuns {
                 Err(e) => PlanState::Refused(e.0),
             };
         }
-        let Some(run) = self
+        // The cheap axial plans first, so that they show while a baseline's
+        // (thousands of samples per decision) is still being planned.
+        let planning = |r: &PlanRun| matches!(r.state, PlanState::Planning(_));
+        let next = self
             .runs
-            .iter_mut()
-            .find(|r| matches!(r.state, PlanState::Planning(_)))
-        else {
+            .iter()
+            .position(|r| planning(r) && r.kind.is_axial())
+            .or_else(|| self.runs.iter().position(planning));
+        let Some(run) = next.map(|i| &mut self.runs[i]) else {
             return;
         };
         let PlanState::Planning(rollout) = &mut run.state else {
