@@ -201,7 +201,7 @@ fn until_planned(h: &mut Harness<'_, LabApp>) {
         h.step();
         let busy = labels(h)
             .iter()
-            .any(|l| l.starts_with("Planning with") || l.starts_with("Learning θ"));
+            .any(|l| l.starts_with("Planning") || l.starts_with("Learning θ"));
         if !busy {
             return;
         }
@@ -330,4 +330,47 @@ fn the_learners_theta_is_planned_with_in_the_cargo_panel() {
         "the Cargo panel plans with the Learner's theta: {shown:?}"
     );
     assert!(shown.iter().any(|l| l.ends_with("(Learner panel's)")));
+}
+
+#[test]
+fn the_cargo_panel_learns_its_own_theta_then_plans() {
+    // Convex Sum alone, learning here with the lab's defaults (seed 1).
+    let stored =
+        r#"{"version": 1, "panel": "cargo", "panels": {"cargo": {"policies": ["convex-sum"]}}}"#;
+    let start = StartUp {
+        stored_state: Some(stored.into()),
+        url_hash: Some("cargo".into()),
+    };
+    let mut h = harness_with(panels(), start);
+    h.step();
+    assert!(
+        labels(&h)
+            .iter()
+            .any(|l| l.starts_with("Learning θ with Convex Sum (seed 1)")),
+        "learning is under way"
+    );
+    for _ in 0..3000 {
+        h.step();
+        let busy = labels(&h)
+            .iter()
+            .any(|l| l.starts_with("Planning") || l.starts_with("Learning θ"));
+        if !busy {
+            break;
+        }
+    }
+    let mut shown = labels(&h);
+    shown.dedup();
+    let row: Vec<&String> = shown
+        .iter()
+        .skip_while(|l| *l != "learning (s)")
+        .skip(1)
+        .take(3)
+        .collect();
+    assert_eq!(
+        row.first().map(|s| s.as_str()),
+        Some("Convex Sum"),
+        "{shown:?}"
+    );
+    assert_eq!(row.get(1).map(|s| s.as_str()), Some("viable"), "{shown:?}");
+    assert_eq!(row.get(2).map(|s| s.as_str()), Some("yes"), "{shown:?}");
 }

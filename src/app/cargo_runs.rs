@@ -233,7 +233,11 @@ impl CargoRuns {
                 _ => None,
             })
             .collect();
-        (!planning.is_empty()).then(|| format!("Planning with {}", planning.join(", ")))
+        if !planning.is_empty() {
+            Some(format!("Planning with {}", planning.join(", ")))
+        } else {
+            (!self.is_finished()).then(|| "Planning: starting".to_owned())
+        }
     }
 
     /// Learning time of the theta a run used, in s.
