@@ -12,6 +12,7 @@ use cafvi_lab::app::{panels, CargoPanel, LabApp, Panel, StartUp};
 use cafvi_lab::learn::LearnStatus;
 use cafvi_lab::policy::PolicyKind;
 use cafvi_lab::task::cargo::CargoTaskParams;
+use egui::accesskit::Role;
 use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
 
@@ -373,4 +374,44 @@ fn the_cargo_panel_learns_its_own_theta_then_plans() {
     );
     assert_eq!(row.get(1).map(|s| s.as_str()), Some("viable"), "{shown:?}");
     assert_eq!(row.get(2).map(|s| s.as_str()), Some("yes"), "{shown:?}");
+    let t_first = row_after(&shown, "Convex Sum", 3);
+
+    // A new start replans with the theta already learned (no new learning).
+    h.get_by_role_and_label(Role::SpinButton, "x")
+        .set_value_accesskit(-1.0);
+    h.step();
+    let shown = labels(&h);
+    assert!(
+        shown
+            .iter()
+            .any(|l| l == "Planning: starting" || l.starts_with("Planning with")),
+        "{shown:?}"
+    );
+    assert!(
+        !shown.iter().any(|l| l.starts_with("Learning θ")),
+        "theta is kept: {shown:?}"
+    );
+    until_planned(&mut h);
+    let mut shown = labels(&h);
+    shown.dedup();
+    assert!(
+        shown.iter().any(|l| l.starts_with("2.45 m from the goal")),
+        "{shown:?}"
+    );
+    let t_second = row_after(&shown, "Convex Sum", 3);
+    assert_ne!(t_first, t_second, "a new start gives a new trajectory");
+}
+
+/// The `k`-th cell after the metrics table's `policy` cell.
+fn row_after(shown: &[String], policy: &str, k: usize) -> String {
+    let start = shown
+        .iter()
+        .position(|l| l == "learning (s)")
+        .expect("the table is shown");
+    let at = shown[start..]
+        .iter()
+        .position(|l| l == policy)
+        .expect("the policy's row")
+        + start;
+    shown[at + k].clone()
 }

@@ -142,7 +142,7 @@ impl CargoPanel {
             (ThetaSource::LearnerPanel, None) => None,
         };
         let built = match theta {
-            Some(theta) => CargoRuns::new(&key.policies, key.start_m, &theta),
+            Some(theta) => CargoRuns::new(&key.policies, key.start_m, &theta, self.runs.take()),
             None => Err(
                 "the Learner panel has no θ yet: open it and run or step it, or learn here".into(),
             ),

@@ -129,7 +129,15 @@ pub const BORROWED_FROM: PolicyKind = PolicyKind::ConvexSum;
 
 impl CargoRuns {
     /// Sets up the work; refuses invalid settings with the core's reason.
-    pub fn new(kinds: &[PolicyKind], start_m: [f64; 3], theta: &ThetaPlan) -> Result<Self, String> {
+    /// Learning runs of `previous` with the same policy and seed are kept
+    /// (theta does not depend on the start), so a new start only replans.
+    pub fn new(
+        kinds: &[PolicyKind],
+        start_m: [f64; 3],
+        theta: &ThetaPlan,
+        previous: Option<CargoRuns>,
+    ) -> Result<Self, String> {
+        let mut kept: Vec<LearnJob> = previous.map(|p| p.learn_jobs).unwrap_or_default();
         if kinds.is_empty() {
             return Err("choose at least one policy".into());
         }
@@ -164,6 +172,17 @@ impl CargoRuns {
                     let learn_with = if kind.is_axial() { kind } else { BORROWED_FROM };
                     let index = match learn_jobs.iter().position(|j| j.policy == learn_with) {
                         Some(i) => i,
+                        None if kept
+                            .iter()
+                            .any(|j| j.policy == learn_with && j.seed == *seed) =>
+                        {
+                            let i = kept
+                                .iter()
+                                .position(|j| j.policy == learn_with && j.seed == *seed)
+                                .expect("checked above");
+                            learn_jobs.push(kept.swap_remove(i));
+                            learn_jobs.len() - 1
+                        }
                         None => {
                             let learner = Learner::new(
                                 task.clone(),
