@@ -415,3 +415,53 @@ fn row_after(shown: &[String], policy: &str, k: usize) -> String {
         + start;
     shown[at + k].clone()
 }
+
+#[test]
+fn shift_dragging_in_the_view_moves_the_start() {
+    let mut h = cargo_with(given(true));
+    until_planned(&mut h);
+    assert!(labels(&h)
+        .iter()
+        .any(|l| l.starts_with("3.00 m from the goal")));
+    // The 3-D view lies just above the metrics table.
+    let header = h.get_by_label("planning (ms)").rect();
+    let from = egui::pos2(header.center().x, header.top() - 120.0);
+    let to = from + egui::vec2(120.0, 60.0);
+    h.event(egui::Event::ModifiersChanged(egui::Modifiers::SHIFT));
+    h.event(egui::Event::PointerMoved(from));
+    h.event(egui::Event::PointerButton {
+        pos: from,
+        button: egui::PointerButton::Primary,
+        pressed: true,
+        modifiers: egui::Modifiers::SHIFT,
+    });
+    h.step();
+    for k in 1..=6 {
+        h.event(egui::Event::PointerMoved(
+            from + (to - from) * (k as f32 / 6.0),
+        ));
+        h.step();
+    }
+    h.event(egui::Event::PointerButton {
+        pos: to,
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: egui::Modifiers::SHIFT,
+    });
+    h.step();
+    h.event(egui::Event::ModifiersChanged(egui::Modifiers::NONE));
+    h.step();
+    let shown = labels(&h);
+    let distance = shown
+        .iter()
+        .find(|l| l.contains(" m from the goal"))
+        .expect("the start's distance is shown");
+    assert!(
+        !distance.starts_with("3.00 m"),
+        "the start moved: {distance}"
+    );
+    assert!(
+        shown.iter().any(|l| l.starts_with("Planning")) || shown.iter().any(|l| l == "yes"),
+        "the moved start is planned from: {shown:?}"
+    );
+}

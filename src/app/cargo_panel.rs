@@ -359,7 +359,17 @@ impl Panel for CargoPanel {
             egui::vec2(ui.available_width(), scene_h),
             egui::Sense::drag(),
         );
-        if self.settings.camera.handle_input(ui, &response) {
+        let shift = ui.input(|i| i.modifiers.shift);
+        if shift && response.dragged() {
+            // Shift-drag moves the start in its horizontal plane.
+            let proj = self.settings.camera.projector(rect);
+            let z = self.settings.start_m[2];
+            let at = response.interact_pointer_pos();
+            if let Some(p) = at.and_then(|s| proj.unproject_to_height(s, z)) {
+                let round = |v: f64| (v * 100.0).round() / 100.0;
+                self.settings.start_m = [round(p[0]), round(p[1]), z];
+            }
+        } else if self.settings.camera.handle_input(ui, &response) {
             ui.ctx().request_repaint();
         }
         let painter = ui.painter_at(rect);

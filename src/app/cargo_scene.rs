@@ -143,7 +143,7 @@ pub fn cargo_scene_ui(
     painter.text(
         rect.left_bottom() + egui::vec2(8.0, -8.0),
         egui::Align2::LEFT_BOTTOM,
-        "drag to orbit, scroll to zoom; grid: z = 0 (the goal's height), 0.5 m squares",
+        "drag to orbit, scroll to zoom, shift-drag to move the start; grid: z = 0 (the goal's height), 0.5 m squares",
         egui::FontId::proportional(12.0),
         visuals.weak_text_color(),
     );

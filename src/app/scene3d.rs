@@ -140,6 +140,23 @@ impl Projector {
         ))
     }
 
+    /// The world point on the horizontal plane at height `z_m` seen at
+    /// `screen`, or `None` where the ray from the eye misses it (parallel,
+    /// or the plane behind the eye).
+    pub fn unproject_to_height(&self, screen: Pos2, z_m: f64) -> Option<[f64; 3]> {
+        let sx = (screen.x - self.center.x) / self.focal_px;
+        let sy = (self.center.y - screen.y) / self.focal_px;
+        let dir: [f64; 3] = std::array::from_fn(|k| {
+            f64::from(self.forward[k] + sx * self.right[k] + sy * self.up[k])
+        });
+        let eye = self.eye.map(f64::from);
+        if dir[2].abs() < 1e-9 {
+            return None;
+        }
+        let t = (z_m - eye[2]) / dir[2];
+        (t > 0.0).then(|| [eye[0] + t * dir[0], eye[1] + t * dir[1], z_m])
+    }
+
     /// Screen pixels per metre at `p` (for sizes that shrink with distance).
     pub fn px_per_m(&self, p: [f64; 3]) -> f32 {
         let d = sub([p[0] as f32, p[1] as f32, p[2] as f32], self.eye);
@@ -247,6 +264,17 @@ mod tests {
         ]
         .map(f64::from);
         assert!(proj.project(behind).is_none());
+    }
+
+    #[test]
+    fn unprojecting_a_projected_point_gives_it_back() {
+        let proj = OrbitCamera::default().projector(rect());
+        let p = [-2.0, -1.5, 1.0];
+        let s = proj.project(p).unwrap();
+        let q = proj.unproject_to_height(s, 1.0).unwrap();
+        for k in 0..3 {
+            assert!((p[k] - q[k]).abs() < 1e-3, "{p:?} vs {q:?}");
+        }
     }
 
     #[test]
