@@ -34,6 +34,11 @@ on_exit() {
 trap on_exit EXIT
 
 export CARGO_TERM_COLOR="${CARGO_TERM_COLOR:-never}"
+# winit (through egui_kittest) warns on every test without a runtime dir.
+if [ -z "${XDG_RUNTIME_DIR:-}" ]; then
+    XDG_RUNTIME_DIR="$(mktemp -d)"
+    export XDG_RUNTIME_DIR
+fi
 
 step "tools: wasm32 target, trunk, wasm-bindgen, wasm-opt" need_web_tools
 step "tools: chromium, lavapipe, node packages" need_test_tools
