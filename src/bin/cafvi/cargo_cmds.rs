@@ -407,10 +407,10 @@ fn parse_policies(list: &[String]) -> Result<Vec<PolicyKind>, CliError> {
     list.iter().map(|s| parse_policy(s)).collect()
 }
 
-/// `cafvi table3`: learn and plan N trials per policy.
+/// The trials of an experiment over policies (`table3`, `fig5`).
 #[derive(Args, Debug)]
-pub struct Table3Args {
-    /// Trials per policy (each learns with seed S + i and plans from its own start).
+pub struct TrialArgs {
+    /// Trials per policy (trial i learns with seed S + i; table3 also plans from its own start).
     #[arg(long, default_value_t = 100)]
     trials: u64,
     /// The first trial's seed.
@@ -423,6 +423,23 @@ pub struct Table3Args {
         default_value = "discrete,hoot,manhattan,axial-sum,convex-sum"
     )]
     policies: Vec<String>,
+}
+
+impl TrialArgs {
+    /// The policies, once the trial count is checked.
+    fn kinds(&self) -> Result<Vec<PolicyKind>, CliError> {
+        if self.trials == 0 || self.trials > 100_000 {
+            return Err(CliError::Input("--trials must be in [1, 100000]".into()));
+        }
+        parse_policies(&self.policies)
+    }
+}
+
+/// `cafvi table3`: learn and plan N trials per policy.
+#[derive(Args, Debug)]
+pub struct Table3Args {
+    #[command(flatten)]
+    runs: TrialArgs,
     /// Print JSON on stdout.
     #[arg(long)]
     json: bool,
@@ -435,20 +452,17 @@ fn stat_json(s: cargo::Stat) -> serde_json::Value {
 }
 
 pub fn table3(args: Table3Args) -> Result<(), CliError> {
-    if args.trials == 0 || args.trials > 100_000 {
-        return Err(CliError::Input("--trials must be in [1, 100000]".into()));
-    }
-    let kinds = parse_policies(&args.policies)?;
+    let kinds = args.runs.kinds()?;
     let params = args.cargo.resolve()?;
-    let bar = progress(args.trials * kinds.len() as u64, "table3");
+    let bar = progress(args.runs.trials * kinds.len() as u64, "table3");
     let origin = Instant::now();
     let now = || origin.elapsed().as_secs_f64();
     let mut rows = Vec::new();
     for &kind in &kinds {
-        let records: Result<Vec<_>, PolicyError> = (0..args.trials)
+        let records: Result<Vec<_>, PolicyError> = (0..args.runs.trials)
             .into_par_iter()
             .map(|i| {
-                let r = cargo::trial(&params, kind, args.seed + i, &now);
+                let r = cargo::trial(&params, kind, args.runs.seed + i, &now);
                 bar.inc(1);
                 r
             })
@@ -471,14 +485,14 @@ pub fn table3(args: Table3Args) -> Result<(), CliError> {
             })
             .collect();
         print_json(
-            &json!({"trials": args.trials, "seed": args.seed, "methods": methods, "wall_time_s": wall_s}),
+            &json!({"trials": args.runs.trials, "seed": args.runs.seed, "methods": methods, "wall_time_s": wall_s}),
         )?;
     } else {
         print_table3(&rows);
     }
     eprintln!(
         "table3: {} trials x {} policies in {:.1} s wall on {} threads",
-        args.trials,
+        args.runs.trials,
         kinds.len(),
         wall_s,
         rayon::current_num_threads()
@@ -521,19 +535,8 @@ fn print_table3(rows: &[Table3Row]) {
 /// `cafvi fig5`: learning time and learning curves over trials.
 #[derive(Args, Debug)]
 pub struct Fig5Args {
-    /// Learning runs per policy.
-    #[arg(long, default_value_t = 100)]
-    trials: u64,
-    /// The first run's seed.
-    #[arg(long, default_value_t = 0)]
-    seed: u64,
-    /// The policies, comma-separated.
-    #[arg(
-        long,
-        value_delimiter = ',',
-        default_value = "discrete,hoot,manhattan,axial-sum,convex-sum"
-    )]
-    policies: Vec<String>,
+    #[command(flatten)]
+    runs: TrialArgs,
     /// Write fig5.csv (iteration, then the mean curve per policy) here.
     #[arg(long)]
     out: Option<PathBuf>,
@@ -545,19 +548,16 @@ pub struct Fig5Args {
 }
 
 pub fn fig5(args: Fig5Args) -> Result<(), CliError> {
-    if args.trials == 0 || args.trials > 100_000 {
-        return Err(CliError::Input("--trials must be in [1, 100000]".into()));
-    }
-    let kinds = parse_policies(&args.policies)?;
+    let kinds = args.runs.kinds()?;
     let params = args.cargo.resolve()?;
-    let bar = progress(args.trials * kinds.len() as u64, "fig5");
+    let bar = progress(args.runs.trials * kinds.len() as u64, "fig5");
     let mut rows = Vec::new();
     for &kind in &kinds {
-        let runs: Result<Vec<_>, PolicyError> = (0..args.trials)
+        let runs: Result<Vec<_>, PolicyError> = (0..args.runs.trials)
             .into_par_iter()
             .map(|i| {
                 let t0 = Instant::now();
-                let r = cargo::learn(&params, kind, args.seed + i)
+                let r = cargo::learn(&params, kind, args.runs.seed + i)
                     .map(|o| (o, t0.elapsed().as_secs_f64()));
                 bar.inc(1);
                 r
@@ -602,7 +602,9 @@ pub fn fig5(args: Fig5Args) -> Result<(), CliError> {
                 })
             })
             .collect();
-        print_json(&json!({"trials": args.trials, "seed": args.seed, "methods": methods}))?;
+        print_json(
+            &json!({"trials": args.runs.trials, "seed": args.runs.seed, "methods": methods}),
+        )?;
     } else {
         println!(
             "{:<11} {:>17} {:>15} {:>6}  mean theta",
@@ -627,7 +629,7 @@ pub fn fig5(args: Fig5Args) -> Result<(), CliError> {
     }
     eprintln!(
         "fig5: {} learning runs x {} policies",
-        args.trials,
+        args.runs.trials,
         kinds.len()
     );
     Ok(())
