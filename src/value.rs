@@ -44,14 +44,47 @@ impl Feature {
 }
 
 /// The basis vector `F = [F_1 ... F_{d_g}]` (eq. 6).
+///
+/// Serialised as its features; the fast paths of the inner loop are
+/// rebuilt on reading.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "BasisSpec", into = "BasisSpec")]
 pub struct QuadraticBasis {
     features: Vec<Feature>,
     state_dim: usize,
     /// For each feature that is a plain block `||x[a..b]||^2`, its range
-    /// (a fast path of the inner loop); `None` for a general `A_i`.
-    #[serde(skip)]
+    /// (a fast path of [`Self::eval_into`]); `None` for a general `A_i`.
     blocks: Vec<Option<(usize, usize)>>,
+    /// The block features unrolled, `(k, i)` per state component `x_k` of
+    /// feature `i`: their part of `V` is `sum theta_i x_k^2` (a diagonal of
+    /// `Lambda`, eq. 7), the inner loop of every decision.
+    diagonal: Vec<(usize, usize)>,
+    /// The features that are not blocks.
+    general: Vec<usize>,
+}
+
+/// The stored form of a [`QuadraticBasis`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct BasisSpec {
+    features: Vec<Feature>,
+    state_dim: usize,
+}
+
+impl From<QuadraticBasis> for BasisSpec {
+    fn from(basis: QuadraticBasis) -> Self {
+        Self {
+            features: basis.features,
+            state_dim: basis.state_dim,
+        }
+    }
+}
+
+impl TryFrom<BasisSpec> for QuadraticBasis {
+    type Error = String;
+
+    fn try_from(spec: BasisSpec) -> Result<Self, String> {
+        Self::try_new(spec.features, spec.state_dim)
+    }
 }
 
 /// The range `a..b` when `rows` are the unit rows `e_a, ..., e_{b-1}`.
@@ -66,28 +99,46 @@ fn as_block(rows: &[Row]) -> Option<(usize, usize)> {
 
 impl QuadraticBasis {
     /// A basis over states of dimension `state_dim`. Panics on an index
-    /// outside the state: a basis is built by code, not read from input.
+    /// outside the state: a basis is built by code, not read from input
+    /// (input goes through [`Self::try_new`]).
     pub fn new(features: Vec<Feature>, state_dim: usize) -> Self {
-        assert!(!features.is_empty(), "a basis needs at least one feature");
-        for f in &features {
-            assert!(
-                f.rows.iter().flatten().all(|&(k, _)| k < state_dim),
-                "feature {} indexes outside the state",
-                f.name
-            );
+        Self::try_new(features, state_dim).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    /// A basis, or why not: no features, or an index outside the state.
+    pub fn try_new(features: Vec<Feature>, state_dim: usize) -> Result<Self, String> {
+        if features.is_empty() {
+            return Err("a basis needs at least one feature".into());
         }
-        let blocks = features.iter().map(|f| as_block(&f.rows)).collect();
-        Self {
+        if let Some(f) = features
+            .iter()
+            .find(|f| f.rows.iter().flatten().any(|&(k, _)| k >= state_dim))
+        {
+            return Err(format!("feature {} indexes outside the state", f.name));
+        }
+        let blocks: Vec<_> = features.iter().map(|f| as_block(&f.rows)).collect();
+        let diagonal = blocks
+            .iter()
+            .enumerate()
+            .filter_map(|(i, b)| b.map(|(a, b)| (a..b).map(move |k| (k, i))))
+            .flatten()
+            .collect();
+        let general = (0..features.len())
+            .filter(|&i| blocks[i].is_none())
+            .collect();
+        Ok(Self {
             features,
             state_dim,
             blocks,
-        }
+            diagonal,
+            general,
+        })
     }
 
     /// `F_i(x)`, through the block fast path where it applies.
     #[inline]
     fn feature(&self, i: usize, x: &[f64]) -> f64 {
-        match self.blocks.get(i).copied().flatten() {
+        match self.blocks[i] {
             Some((a, b)) => x[a..b].iter().map(|v| v * v).sum(),
             None => self.features[i].eval(x),
         }
@@ -123,14 +174,21 @@ impl QuadraticBasis {
         out
     }
 
-    /// Eq. (7): `V(x) = theta^T F(x)`.
+    /// Eq. (7): `V(x) = theta^T F(x)`: the block features as the diagonal
+    /// `sum theta_i x_k^2`, then the general ones.
     #[inline]
     pub fn value(&self, theta: &[f64], x: &[f64]) -> f64 {
-        self.features
+        let diagonal: f64 = self
+            .diagonal
             .iter()
-            .zip(theta)
-            .map(|(f, t)| t * f.eval(x))
-            .sum()
+            .map(|&(k, i)| theta[i] * x[k] * x[k])
+            .sum();
+        diagonal
+            + self
+                .general
+                .iter()
+                .map(|&i| theta[i] * self.features[i].eval(x))
+                .sum::<f64>()
     }
 
     /// Eq. (7): `Lambda = A^T Theta A = sum_i theta_i A_i^T A_i`, so that
@@ -183,6 +241,30 @@ mod tests {
         assert!((quadratic - v).abs() < 1e-12, "{quadratic} vs {v}");
         assert!((v - (-2.0 * (0.09 + 1.44) - 0.5 * 1.69)).abs() < 1e-12);
         assert_eq!(basis.eval(&x).len(), 2);
+    }
+
+    #[test]
+    fn a_read_basis_rebuilds_its_fast_paths_and_refuses_bad_indices() {
+        let basis = QuadraticBasis::new(
+            vec![
+                Feature::block("|x01|^2", 0..2),
+                Feature {
+                    name: "(x1-x2)^2".into(),
+                    rows: vec![vec![(1, 1.0), (2, -1.0)]],
+                },
+            ],
+            3,
+        );
+        let json = serde_json::to_string(&basis).unwrap();
+        let read: QuadraticBasis = serde_json::from_str(&json).unwrap();
+        assert_eq!(read, basis);
+        let (theta, x) = ([-1.5, -0.25], [0.5, -2.0, 1.0]);
+        let expected = -1.5 * (0.25 + 4.0) - 0.25 * 9.0;
+        assert_eq!(read.value(&theta, &x), basis.value(&theta, &x));
+        assert!((read.value(&theta, &x) - expected).abs() < 1e-12);
+        let bad = json.replace("\"state_dim\":3", "\"state_dim\":2");
+        let err = serde_json::from_str::<QuadraticBasis>(&bad).unwrap_err();
+        assert!(err.to_string().contains("outside the state"), "{err}");
     }
 
     #[test]
