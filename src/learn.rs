@@ -221,6 +221,16 @@ pub struct Learner<T: Task> {
     residuals: Vec<f64>,
     theta_history: Vec<Vec<f64>>,
     samples: u64,
+    /// The iteration under way, when [`Learner::advance`] has done part of it.
+    partial: Option<PartialIteration>,
+}
+
+/// Lines 6-10 done for the first `done` states of the current state set.
+struct PartialIteration {
+    /// `v_s` for the states done so far (the rest are 0).
+    targets: DVector<f64>,
+    /// How many states are done.
+    done: usize,
 }
 
 impl<T: Task> Learner<T> {
@@ -250,6 +260,7 @@ impl<T: Task> Learner<T> {
             residuals: Vec::new(),
             theta_history: vec![vec![0.0; d_g]],
             samples: 0,
+            partial: None,
         })
     }
 
@@ -305,25 +316,44 @@ impl<T: Task> Learner<T> {
 
     /// One iteration of Algorithm 1 (lines 4-13); `None` once stopped.
     pub fn step(&mut self) -> Option<LearnStep> {
+        self.advance(usize::MAX)
+    }
+
+    /// Part of an iteration, for a UI's frame budget: at most
+    /// `max_decisions` (at least one) of the `n_s` states get their decision, transition and
+    /// new estimate (lines 6-10). When the last state is done the iteration
+    /// is completed (lines 11-13) and returned; otherwise `None`. The same
+    /// seed gives the same theta however the iterations are split.
+    pub fn advance(&mut self, max_decisions: usize) -> Option<LearnStep> {
         if self.is_finished() {
             return None;
         }
-        if self.params.resample_states && self.iteration > 0 {
-            match draw_states(&self.task, &self.params, &mut self.rng) {
-                Ok(states) => self.states = states,
-                Err(e) => {
-                    self.status = LearnStatus::Diverged(e.0);
-                    return None;
+        let mut partial = match self.partial.take() {
+            Some(partial) => partial,
+            None => {
+                if self.params.resample_states && self.iteration > 0 {
+                    match draw_states(&self.task, &self.params, &mut self.rng) {
+                        Ok(states) => self.states = states,
+                        Err(e) => {
+                            self.status = LearnStatus::Diverged(e.0);
+                            return None;
+                        }
+                    }
+                }
+                PartialIteration {
+                    targets: DVector::zeros(self.states.prepared.len()),
+                    done: 0,
                 }
             }
-        }
+        };
         let system = self.task.system();
         let basis = self.task.basis();
         let gamma = self.params.gamma;
         let n_s = self.states.prepared.len();
-        let mut targets = DVector::zeros(n_s);
+        let end = partial.done.saturating_add(max_decisions.max(1)).min(n_s);
         let mut x_next = vec![0.0; system.state_dim()];
-        for (s, prepared) in self.states.prepared.iter().enumerate() {
+        for s in partial.done..end {
+            let prepared = &self.states.prepared[s];
             let decision = decide_prepared(
                 &self.task,
                 &self.policy,
@@ -333,8 +363,27 @@ impl<T: Task> Learner<T> {
             );
             system.step_prepared(prepared, &decision.u, &mut x_next);
             self.samples += decision.samples + 1;
-            targets[s] = self.states.rewards[s] + gamma * basis.value(&self.theta, &x_next);
+            partial.targets[s] = self.states.rewards[s] + gamma * basis.value(&self.theta, &x_next);
         }
+        partial.done = end;
+        if end < n_s {
+            self.partial = Some(partial);
+            return None;
+        }
+        Some(self.complete_iteration(partial.targets))
+    }
+
+    /// The share of the current iteration's states done, in `[0, 1)`.
+    pub fn iteration_progress(&self) -> f64 {
+        self.partial.as_ref().map_or(0.0, |p| {
+            p.done as f64 / self.states.prepared.len().max(1) as f64
+        })
+    }
+
+    /// Lines 11-13: the fit of theta to the new estimates, the stop rules and
+    /// the divergence checks.
+    fn complete_iteration(&mut self, targets: DVector<f64>) -> LearnStep {
+        let n_s = targets.len();
         let rhs = self.states.features.transpose() * &targets;
         let theta_new = fit(&self.states.gram, &rhs, self.params.fit);
         let fitted = &self.states.features * &theta_new;
@@ -374,14 +423,14 @@ impl<T: Task> Learner<T> {
         } else {
             LearnStatus::Running
         };
-        Some(LearnStep {
+        LearnStep {
             iteration: self.iteration,
             theta: self.theta.clone(),
             mean_value,
             residual,
             relative_change,
             status: self.status.clone(),
-        })
+        }
     }
 
     /// The outcome so far.

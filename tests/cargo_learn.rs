@@ -232,3 +232,36 @@ fn sign_constrained_fit_is_viable_by_construction() {
         assert!(outcome.viable);
     }
 }
+
+#[test]
+fn an_iteration_split_into_parts_gives_the_same_theta() {
+    let mut p = quick();
+    p.learn.n_s = 60;
+    p.learn.max_iterations = 4;
+    for kind in [PolicyKind::ConvexSum, PolicyKind::Discrete] {
+        let new = || Learner::new(p.task().unwrap(), p.policy(kind), p.learn.clone(), 5).unwrap();
+        let whole = new().run();
+        let mut parts = new();
+        let mut completed = 0;
+        let mut calls = 0;
+        while !parts.is_finished() {
+            calls += 1;
+            let before = parts.iteration_progress();
+            match parts.advance(7) {
+                Some(step) => {
+                    completed += 1;
+                    assert_eq!(step.iteration, completed);
+                    assert_eq!(parts.iteration_progress(), 0.0);
+                }
+                None => assert!(parts.iteration_progress() > before, "{kind}: no progress"),
+            }
+        }
+        // 60 states in parts of 7: 9 calls per iteration.
+        assert_eq!(calls, 4 * 9, "{kind}");
+        let split = parts.outcome();
+        let bits = |t: &[f64]| t.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&whole.theta), bits(&split.theta), "{kind}");
+        assert_eq!(whole.curve, split.curve, "{kind}");
+        assert_eq!(whole.samples, split.samples, "{kind}");
+    }
+}

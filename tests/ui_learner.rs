@@ -80,6 +80,27 @@ fn click(harness: &mut Harness<'_, LabApp>, label: &str) {
     harness.step();
 }
 
+/// Clicks Step and runs frames until its iteration is done (an iteration
+/// may span frames: the learner works within a per-frame budget); then a
+/// few frames more, which must not add another.
+fn step_iteration(harness: &mut Harness<'_, LabApp>) {
+    let before = iteration(harness);
+    click(harness, "Step");
+    for _ in 0..400 {
+        if iteration(harness) > before {
+            steps(harness, 3);
+            assert_eq!(
+                iteration(harness),
+                before + 1,
+                "one click on Step is one iteration"
+            );
+            return;
+        }
+        harness.step();
+    }
+    panic!("Step did not finish an iteration in 400 frames");
+}
+
 fn steps(harness: &mut Harness<'_, LabApp>, n: usize) {
     for _ in 0..n {
         harness.step();
@@ -91,11 +112,9 @@ fn step_adds_one_iteration_and_reset_returns_to_zero() {
     let mut h = open("learner");
     assert_eq!(iteration(&h), 0);
     assert!(labels(&h).iter().any(|l| l == "NOT VIABLE (yet): θ = 0"));
-    click(&mut h, "Step");
-    h.step();
-    assert_eq!(iteration(&h), 1, "one click on Step is one iteration");
-    click(&mut h, "Step");
-    h.step();
+    step_iteration(&mut h);
+    assert_eq!(iteration(&h), 1);
+    step_iteration(&mut h);
     assert_eq!(iteration(&h), 2);
     let verdict = labels(&h).into_iter().find(|l| {
         l.starts_with("VIABLE") || l.starts_with("NOT VIABLE") || l.starts_with("DIVERGED")
@@ -110,18 +129,57 @@ fn step_adds_one_iteration_and_reset_returns_to_zero() {
 fn run_increases_the_count_and_pause_stops_it() {
     let mut h = open("learner");
     click(&mut h, "Run");
-    steps(&mut h, 4);
+    for _ in 0..400 {
+        if iteration(&h) >= 2 {
+            break;
+        }
+        h.step();
+    }
     let running = iteration(&h);
-    assert!(running >= 2, "Run did {running} iterations in 4 frames");
+    assert!(running >= 2, "Run did {running} iterations in 400 frames");
     click(&mut h, "Pause");
     let paused = iteration(&h);
     steps(&mut h, 5);
     assert_eq!(iteration(&h), paused, "nothing is learned while paused");
     assert!(paused >= running);
     // Step works again once paused.
-    click(&mut h, "Step");
-    h.step();
+    step_iteration(&mut h);
     assert_eq!(iteration(&h), paused + 1);
+}
+
+#[test]
+fn a_discrete_iteration_spans_frames_and_shows_its_progress() {
+    // One Discrete iteration is 1000 states x 13^3 samples: far more than a
+    // frame's budget, so Run shows the iteration's progress, frame by frame.
+    let stored =
+        r#"{"version": 1, "panel": "learner", "panels": {"learner": {"policy": "discrete"}}}"#;
+    let start = StartUp {
+        stored_state: Some(stored.into()),
+        url_hash: Some("learner".into()),
+    };
+    let mut h = harness_with(panels(), start);
+    click(&mut h, "Run");
+    let progress = |h: &Harness<'_, LabApp>| -> f64 {
+        let label = label_starting(h, "running (next iteration ");
+        label["running (next iteration ".len()..]
+            .split('%')
+            .next()
+            .and_then(|n| n.parse().ok())
+            .unwrap_or_else(|| panic!("unreadable progress {label:?}"))
+    };
+    h.step();
+    let first = progress(&h);
+    h.step();
+    let second = progress(&h);
+    assert_eq!(
+        iteration(&h),
+        0,
+        "two frames do not finish a Discrete iteration"
+    );
+    assert!(second > first && first > 0.0, "{first}% then {second}%");
+    click(&mut h, "Pause");
+    steps(&mut h, 2);
+    assert!(labels(&h).iter().any(|l| l == "paused"));
 }
 
 #[test]
@@ -316,9 +374,8 @@ fn divergence_is_shown_and_never_planned_with() {
 fn the_learners_theta_is_planned_with_in_the_cargo_panel() {
     let mut h = open("learner");
     for _ in 0..3 {
-        click(&mut h, "Step");
+        step_iteration(&mut h);
     }
-    h.step();
     assert_eq!(iteration(&h), 3);
     click(&mut h, "Plan with this θ in Cargo delivery »");
     h.step();

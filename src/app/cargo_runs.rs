@@ -7,6 +7,7 @@
 //! 3's metrics). Only the per-frame scheduling and the clock are the UI's.
 
 use super::learned_theta::LearnedTheta;
+use super::timed_learner::TimedLearner;
 use crate::experiment::cargo::CargoExperimentParams;
 use crate::learn::{LearnStatus, Learner};
 use crate::policy::PolicyKind;
@@ -49,8 +50,7 @@ impl ThetaOrigin {
 struct LearnJob {
     policy: PolicyKind,
     seed: u64,
-    learner: Learner<CargoTask>,
-    compute_s: f64,
+    timed: TimedLearner<CargoTask>,
 }
 
 /// Where one policy's plan stands.
@@ -194,8 +194,7 @@ impl CargoRuns {
                             learn_jobs.push(LearnJob {
                                 policy: learn_with,
                                 seed: *seed,
-                                learner,
-                                compute_s: 0.0,
+                                timed: TimedLearner::new(learner),
                             });
                             learn_jobs.len() - 1
                         }
@@ -231,13 +230,17 @@ impl CargoRuns {
 
     /// A line on what is being done, or `None` when finished.
     pub fn progress(&self) -> Option<String> {
-        if let Some(job) = self.learn_jobs.iter().find(|j| !j.learner.is_finished()) {
+        if let Some(job) = self
+            .learn_jobs
+            .iter()
+            .find(|j| !j.timed.learner.is_finished())
+        {
             return Some(format!(
                 "Learning θ with {} (seed {}): iteration {} / {}",
                 job.policy.label(),
                 job.seed,
-                job.learner.iteration(),
-                job.learner.params().max_iterations
+                job.timed.learner.iteration(),
+                job.timed.learner.params().max_iterations
             ));
         }
         let planning: Vec<String> = self
@@ -261,22 +264,21 @@ impl CargoRuns {
 
     /// Learning time of the theta a run used, in s.
     pub fn learn_s(&self, run: &PlanRun) -> Option<f64> {
-        run.learn_index.map(|i| self.learn_jobs[i].compute_s)
+        run.learn_index.map(|i| self.learn_jobs[i].timed.compute_s)
     }
 
     /// Does work until `budget` is spent or all is done; at least one
-    /// learner iteration or a few rollout steps run per call.
+    /// part of a learner iteration or a few rollout steps run per call.
     pub fn work(&mut self, budget: Duration) {
         let start = Instant::now();
         while !self.is_finished() && start.elapsed() < budget {
             if let Some(job) = self
                 .learn_jobs
                 .iter_mut()
-                .find(|j| !j.learner.is_finished())
+                .find(|j| !j.timed.learner.is_finished())
             {
-                let t0 = Instant::now();
-                job.learner.step();
-                job.compute_s += t0.elapsed().as_secs_f64();
+                job.timed
+                    .work(budget.saturating_sub(start.elapsed()), usize::MAX);
                 continue;
             }
             self.advance_plans(start, budget);
@@ -292,13 +294,13 @@ impl CargoRuns {
             }
             if let Some(i) = run.learn_index {
                 let job = &self.learn_jobs[i];
-                run.theta = Some(job.learner.theta().to_vec());
-                run.viable = Some(job.learner.viable());
+                run.theta = Some(job.timed.learner.theta().to_vec());
+                run.viable = Some(job.timed.learner.viable());
                 run.origin = Some(ThetaOrigin::LearnedHere {
                     policy: job.policy,
                     seed: job.seed,
                 });
-                if let LearnStatus::Diverged(reason) = job.learner.status() {
+                if let LearnStatus::Diverged(reason) = job.timed.learner.status() {
                     run.state =
                         PlanState::Refused(format!("learning diverged ({reason}): not planned"));
                     continue;

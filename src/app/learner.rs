@@ -5,21 +5,23 @@
 //! the viability verdict of Theorem 3.2 / Sec. 3.4 (every theta component
 //! negative) shown large, with divergence reported.
 //!
-//! The learner is the core's [`Learner`]; this panel only calls
-//! [`Learner::step`] within a per-frame time budget, so the browser stays
-//! smooth.
+//! The learner is the core's [`Learner`]; this panel only advances it
+//! within a per-frame time budget ([`TimedLearner`]), so the browser stays
+//! smooth even when one Discrete or HOOT iteration takes many frames.
 
 use super::fields::refusal_ui;
 use super::learned_theta::{LearnedTheta, SharedTheta};
 use super::learner_controls::{learner_controls_ui, LearnerSettings};
 use super::learner_plots::{learning_curve_ui, theta_plot_ui};
+use super::timed_learner::TimedLearner;
 use super::{Nav, Panel};
 use crate::learn::{LearnStatus, Learner};
 use crate::task::cargo::CargoTask;
 use crate::task::Task;
-use web_time::{Duration, Instant};
+use web_time::Duration;
 
-/// The time learner steps may take per frame (one iteration always runs).
+/// The time the learner may take per frame (at least one part of an
+/// iteration runs).
 pub const FRAME_BUDGET: Duration = Duration::from_millis(8);
 
 /// The label of the iteration count: `"Iteration 12 / 300"` (tests read it).
@@ -32,18 +34,16 @@ pub struct LearnerPanel {
     settings: LearnerSettings,
     /// Where the current theta is handed to the Cargo delivery panel.
     shared: SharedTheta,
-    learner: Option<Learner<CargoTask>>,
+    learner: Option<TimedLearner<CargoTask>>,
     /// The settings the learner was built from.
     built_from: Option<LearnerSettings>,
     /// Why the settings cannot be learned with.
     error: Option<String>,
     running: bool,
+    /// One iteration asked for by Step, under way.
+    stepping: bool,
     /// The fit residual per iteration.
     residuals: Vec<f64>,
-    /// Compute time spent in `Learner::step`, in s.
-    compute_s: f64,
-    /// The slowest single iteration, in s.
-    slowest_iteration_s: f64,
 }
 
 impl LearnerPanel {
@@ -56,9 +56,8 @@ impl LearnerPanel {
             built_from: None,
             error: None,
             running: false,
+            stepping: false,
             residuals: Vec::new(),
-            compute_s: 0.0,
-            slowest_iteration_s: 0.0,
         }
     }
 
@@ -77,9 +76,8 @@ impl LearnerPanel {
     /// A fresh learner at iteration 0 from the current settings.
     fn reset(&mut self) {
         self.running = false;
+        self.stepping = false;
         self.residuals.clear();
-        self.compute_s = 0.0;
-        self.slowest_iteration_s = 0.0;
         self.built_from = Some(self.settings.clone());
         let built = self.settings.panel_check().and_then(|()| {
             let task = CargoTask::new(self.settings.task.clone()).map_err(|e| e.0)?;
@@ -94,7 +92,7 @@ impl LearnerPanel {
         });
         match built {
             Ok(learner) => {
-                self.learner = Some(learner);
+                self.learner = Some(TimedLearner::new(learner));
                 self.error = None;
             }
             Err(reason) => {
@@ -105,41 +103,39 @@ impl LearnerPanel {
         self.publish();
     }
 
-    /// One iteration, timed; returns whether one was done.
-    fn step_once(&mut self) -> bool {
-        let Some(learner) = &mut self.learner else {
-            return false;
+    /// Works within the frame budget towards at most `max_iterations`
+    /// iterations; returns how many were completed.
+    fn work(&mut self, max_iterations: usize) -> usize {
+        let Some(timed) = &mut self.learner else {
+            return 0;
         };
-        let start = Instant::now();
-        let step = learner.step();
-        let took = start.elapsed().as_secs_f64();
-        match step {
-            Some(step) => {
-                self.compute_s += took;
-                self.slowest_iteration_s = self.slowest_iteration_s.max(took);
-                self.residuals.push(step.residual);
-                true
-            }
-            None => false,
-        }
+        let steps = timed.work(FRAME_BUDGET, max_iterations);
+        self.residuals.extend(steps.iter().map(|s| s.residual));
+        steps.len()
     }
 
     /// Hands the current theta to the Cargo delivery panel.
     fn publish(&self) {
-        let value = self.learner.as_ref().map(|l| LearnedTheta {
-            theta: l.theta().to_vec(),
-            policy: self.settings.policy,
-            seed: self.settings.seed,
-            iteration: l.iteration(),
-            status: l.status().clone(),
-            viable: l.viable(),
-            task: self.settings.task.clone(),
-        });
+        let value = self
+            .learner
+            .as_ref()
+            .map(|t| &t.learner)
+            .map(|l| LearnedTheta {
+                theta: l.theta().to_vec(),
+                policy: self.settings.policy,
+                seed: self.settings.seed,
+                iteration: l.iteration(),
+                status: l.status().clone(),
+                viable: l.viable(),
+                task: self.settings.task.clone(),
+            });
         self.shared.borrow_mut().learned = value;
     }
 
     fn finished(&self) -> bool {
-        self.learner.as_ref().is_none_or(|l| l.is_finished())
+        self.learner
+            .as_ref()
+            .is_none_or(|t| t.learner.is_finished())
     }
 
     fn buttons_ui(&mut self, ui: &mut egui::Ui) {
@@ -152,12 +148,12 @@ impl LearnerPanel {
             } else if ui.add_enabled(can_step, egui::Button::new("Run")).clicked() {
                 self.running = true;
             }
+            let step = egui::Button::new("Step");
             if ui
-                .add_enabled(can_step && !self.running, egui::Button::new("Step"))
+                .add_enabled(can_step && !self.running && !self.stepping, step)
                 .clicked()
-                && self.step_once()
             {
-                self.publish();
+                self.stepping = true;
             }
             if ui.button("Reset").clicked() {
                 self.reset();
@@ -165,13 +161,21 @@ impl LearnerPanel {
         });
     }
 
-    fn status_ui(&self, ui: &mut egui::Ui, learner: &Learner<CargoTask>) {
+    fn status_ui(&self, ui: &mut egui::Ui, timed: &TimedLearner<CargoTask>) {
+        let learner = &timed.learner;
         let max = learner.params().max_iterations;
         ui.horizontal(|ui| {
             ui.label(egui::RichText::new(iteration_label(learner.iteration(), max)).strong());
             ui.separator();
             ui.label(match learner.status() {
-                LearnStatus::Running if self.running => "running".to_owned(),
+                LearnStatus::Running if self.running || self.stepping => {
+                    let progress = learner.iteration_progress();
+                    if progress > 0.0 {
+                        format!("running (next iteration {:.1}% done)", 100.0 * progress)
+                    } else {
+                        "running".to_owned()
+                    }
+                }
                 LearnStatus::Running => "paused".to_owned(),
                 LearnStatus::Converged => "stopped: converged (|Δθ| < ε|θ|)".to_owned(),
                 LearnStatus::MaxIterations => "stopped: iteration cap reached".to_owned(),
@@ -181,9 +185,9 @@ impl LearnerPanel {
                 ui.separator();
                 ui.label(format!(
                     "{:.1} ms / iteration (mean), {:.1} ms slowest, {:.2} s computing",
-                    1e3 * self.compute_s / learner.iteration() as f64,
-                    1e3 * self.slowest_iteration_s,
-                    self.compute_s
+                    1e3 * timed.mean_iteration_s(),
+                    1e3 * timed.slowest_iteration_s,
+                    timed.compute_s
                 ));
             }
         });
@@ -253,29 +257,22 @@ impl Panel for LearnerPanel {
 
     fn logic(&mut self, ctx: &egui::Context) {
         self.sync();
-        if !self.running {
+        if !self.running && !self.stepping {
             return;
         }
-        if self.finished() {
-            self.running = false;
-            return;
-        }
-        let start = Instant::now();
-        let mut stepped = false;
-        for _ in 0..self.settings.iterations_per_frame.max(1) {
-            if !self.step_once() {
-                break;
-            }
-            stepped = true;
-            if start.elapsed() >= FRAME_BUDGET {
-                break;
-            }
-        }
-        if stepped {
+        let wanted = if self.running {
+            self.settings.iterations_per_frame.max(1)
+        } else {
+            1
+        };
+        let completed = self.work(wanted);
+        if completed > 0 {
+            self.stepping = false;
             self.publish();
         }
         if self.finished() {
             self.running = false;
+            self.stepping = false;
         }
         ctx.request_repaint();
     }
@@ -288,18 +285,20 @@ impl Panel for LearnerPanel {
         ui.heading("CAFVI, Algorithm 1, on the cargo delivery task");
         ui.label(
             "Each iteration samples n_s states, chooses each state's input with the policy from \
-             3 d_u samples of Q (lines 6-8), makes one transition (line 9) and fits θ by least \
-             squares to v = ρ + γ θ^T F(x') (lines 10-12). Changing a setting starts again from θ = 0.",
+             samples of Q (lines 6-8: a few per input axis for the axial policies, thousands for \
+             Discrete and HOOT), makes one transition (line 9) and fits θ by least squares to \
+             v = ρ + γ θ^T F(x') (lines 10-12). Changing a setting starts again from θ = 0.",
         );
         self.sync();
         self.buttons_ui(ui);
         if let Some(reason) = &self.error {
             refusal_ui(ui, reason);
         }
-        let Some(learner) = &self.learner else {
+        let Some(timed) = &self.learner else {
             return;
         };
-        self.status_ui(ui, learner);
+        self.status_ui(ui, timed);
+        let learner = &timed.learner;
         verdict_ui(ui, learner);
         Self::theta_ui(ui, learner);
         ui.horizontal(|ui| {

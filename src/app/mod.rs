@@ -71,6 +71,7 @@ mod shell;
 pub mod state;
 mod table2_view;
 mod theme;
+mod timed_learner;
 #[cfg(target_arch = "wasm32")]
 mod url_hash;
 #[cfg(target_arch = "wasm32")]
