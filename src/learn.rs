@@ -11,10 +11,16 @@
 //!
 //! [`Learner::step`] does one iteration (for a UI's frame budget);
 //! [`Learner::run`] loops it.
+//!
+//! Beyond the paper, [`Learner::with_noise`] learns on the stochastic model
+//! `D(x, u) + w` ([`crate::system::noise`]): the policy's samples of Q and
+//! the transition of line 9 each draw process noise. Zero noise learns
+//! bit for bit as without it.
 
 use crate::policy::{Policy, PolicyError};
+use crate::system::noise::NoiseModel;
 use crate::system::ControlAffine;
-use crate::task::{decide_prepared, validate_task, Task};
+use crate::task::{decide_stochastic, validate_task, Task};
 use crate::value::is_viable;
 use nalgebra::{DMatrix, DVector};
 use rand::rngs::StdRng;
@@ -223,6 +229,8 @@ pub struct Learner<T: Task> {
     samples: u64,
     /// The iteration under way, when [`Learner::advance`] has done part of it.
     partial: Option<PartialIteration>,
+    noise: NoiseModel,
+    noise_rng: StdRng,
 }
 
 /// Lines 6-10 done for the first `done` states of the current state set.
@@ -261,7 +269,24 @@ impl<T: Task> Learner<T> {
             theta_history: vec![vec![0.0; d_g]],
             samples: 0,
             partial: None,
+            noise: NoiseModel::none(),
+            noise_rng: StdRng::seed_from_u64(seed),
         })
+    }
+
+    /// Learns with noisy transitions: `noise`'s process noise on every
+    /// sample of the model, its draws from `seed`'s stream (observation
+    /// noise is the planner's, not used here).
+    pub fn with_noise(mut self, noise: NoiseModel, seed: u64) -> Result<Self, PolicyError> {
+        noise.validate(self.task.system().state_dim())?;
+        self.noise = noise;
+        self.noise_rng = StdRng::seed_from_u64(seed ^ 0x4e4f_4953_4520_4c52);
+        Ok(self)
+    }
+
+    /// The noise learned under.
+    pub fn noise(&self) -> &NoiseModel {
+        &self.noise
     }
 
     /// The current theta.
@@ -354,14 +379,18 @@ impl<T: Task> Learner<T> {
         let mut x_next = vec![0.0; system.state_dim()];
         for s in partial.done..end {
             let prepared = &self.states.prepared[s];
-            let decision = decide_prepared(
+            let process =
+                (!self.noise.process_is_zero()).then_some((&self.noise, &mut self.noise_rng));
+            let decision = decide_stochastic(
                 &self.task,
                 &self.policy,
                 &self.theta,
                 prepared,
+                process,
                 &mut self.rng,
             );
             system.step_prepared(prepared, &decision.u, &mut x_next);
+            self.noise.perturb_process(&mut self.noise_rng, &mut x_next);
             self.samples += decision.samples + 1;
             partial.targets[s] = self.states.rewards[s] + gamma * basis.value(&self.theta, &x_next);
         }

@@ -282,3 +282,98 @@ fn bad_settings_are_refused() {
     assert!(InputBox::new(vec![f64::NEG_INFINITY], vec![2.0]).is_err());
     assert!(InputBox::symmetric(100_000, 1.0).is_err());
 }
+
+/// Beyond the paper: the stochastic axis maximum (least squares over k
+/// samples per axis) on a noiseless quadratic equals eq. (12)'s choice, and
+/// every decision takes the samples `samples_per_decision` promises.
+mod regression {
+    use super::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+
+        #[test]
+        fn without_noise_the_fit_is_eq_12(case in case(6, false), k in 4usize..=15) {
+            for kind in PolicyKind::AXIAL {
+                let exact = decide(kind, PolicyParams::default(), &case);
+                let params = PolicyParams { axis_samples: k, ..PolicyParams::default() };
+                let fitted = decide(kind, params.clone(), &case);
+                let scale = case.bounds.upper().iter().chain(case.bounds.lower()).fold(1.0f64, |a, b| a.max(b.abs()));
+                for (a, b) in exact.u.iter().zip(&fitted.u) {
+                    prop_assert!((a - b).abs() <= 1e-7 * scale, "{kind} k = {k}: {:?} vs {:?}", exact.u, fitted.u);
+                }
+                prop_assert_eq!(
+                    Some(fitted.samples),
+                    params.samples_per_decision(kind, case.bounds.dim()),
+                    "{} k = {}", kind, k
+                );
+            }
+        }
+
+        #[test]
+        fn with_three_samples_the_regression_path_is_eq_12_bit_for_bit(case in case(6, false)) {
+            for kind in PolicyKind::AXIAL {
+                let params = PolicyParams { axis_samples: 3, axis_sample_weights: Some(vec![1.0, 2.0, 3.0]), ..PolicyParams::default() };
+                prop_assert_eq!(decide(kind, PolicyParams::default(), &case), decide(kind, params, &case));
+            }
+        }
+    }
+
+    /// The RMS error of the fitted vertex of `-(t - 0.7)^2 + 2` on [-3, 3]
+    /// under sample noise of sd 0.5, over 2000 seeded repetitions.
+    fn vertex_rms_error(k: usize) -> f64 {
+        use cafvi_lab::policy::axis::axis_maximum_regression;
+        use cafvi_lab::system::noise::standard_normal;
+        let mut rng = StdRng::seed_from_u64(k as u64);
+        let t: Vec<f64> = (0..k)
+            .map(|j| -3.0 + 6.0 * j as f64 / (k - 1) as f64)
+            .collect();
+        let reps = 2000;
+        let sum: f64 = (0..reps)
+            .map(|_| {
+                let q: Vec<f64> = t
+                    .iter()
+                    .map(|t| -(t - 0.7) * (t - 0.7) + 2.0 + 0.5 * standard_normal(&mut rng))
+                    .collect();
+                let m = axis_maximum_regression(&t, &q, None, -3.0, 3.0).choice();
+                (m - 0.7) * (m - 0.7)
+            })
+            .sum();
+        (sum / reps as f64).sqrt()
+    }
+
+    #[test]
+    fn the_fit_recovers_a_noisy_parabola_better_with_more_samples() {
+        let errors: Vec<(usize, f64)> =
+            [3, 5, 9, 17, 33].map(|k| (k, vertex_rms_error(k))).to_vec();
+        for pair in errors.windows(2) {
+            assert!(pair[1].1 < pair[0].1, "{errors:?}");
+        }
+        // Least squares: the error falls roughly as 1 / sqrt(k).
+        assert!(errors[4].1 < 0.45 * errors[0].1, "{errors:?}");
+        assert!(errors[4].1 < 0.1, "{errors:?}");
+    }
+
+    #[test]
+    fn bad_axis_sample_settings_are_refused() {
+        for k in [0, 1, 2, 65, usize::MAX] {
+            let p = PolicyParams {
+                axis_samples: k,
+                ..PolicyParams::default()
+            };
+            assert!(p.validate(PolicyKind::Manhattan, 3).is_err(), "k = {k}");
+        }
+        for w in [
+            vec![1.0; 4],
+            vec![1.0, -1.0, 1.0],
+            vec![1.0, f64::NAN, 1.0],
+            vec![0.0; 3],
+        ] {
+            let p = PolicyParams {
+                axis_sample_weights: Some(w.clone()),
+                ..PolicyParams::default()
+            };
+            assert!(p.validate(PolicyKind::ConvexSum, 3).is_err(), "{w:?}");
+        }
+    }
+}

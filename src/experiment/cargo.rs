@@ -9,6 +9,7 @@
 use crate::learn::{LearnOutcome, LearnParams, Learner};
 use crate::policy::{Policy, PolicyError, PolicyKind, PolicyParams};
 use crate::system::cargo::{CargoSystem, INPUT_DIM, STATE_DIM, SWING};
+use crate::system::cargo_plant::{CargoDisturbance, CargoPlant};
 use crate::system::ControlAffine;
 use crate::task::cargo::{CargoMetrics, CargoTask, CargoTaskParams};
 use crate::task::rollout::{Rollout, RolloutParams, Trajectory};
@@ -398,14 +399,18 @@ impl Default for FlightParams {
 impl FlightParams {
     /// Checks every field.
     pub fn validate(&self) -> Result<(), PolicyError> {
-        use crate::system::cargo::check_positive;
-        check_positive("integration_rate_hz", self.integration_rate_hz, 1e6)?;
-        check_positive("actuator_lag_s", self.actuator_lag_s, 10.0)?;
-        check_positive("load_mass_kg", self.load_mass_kg, 1e3)?;
-        if !self.gust_m_s2.is_finite() || !(0.0..=100.0).contains(&self.gust_m_s2) {
-            return Err(PolicyError("gust_m_s2 must be in [0, 100]".into()));
+        crate::system::cargo::check_positive("load_mass_kg", self.load_mass_kg, 1e3)?;
+        self.disturbance().validate()
+    }
+
+    /// The plant's disturbances: the lag and gusts on the vehicle alone.
+    pub fn disturbance(&self) -> CargoDisturbance {
+        CargoDisturbance {
+            actuator_lag_s: Some(self.actuator_lag_s),
+            vehicle_gust_m_s2: self.gust_m_s2,
+            integration_rate_hz: self.integration_rate_hz,
+            ..CargoDisturbance::default()
         }
-        Ok(())
     }
 }
 
@@ -442,15 +447,13 @@ pub fn fly(
     let system: &CargoSystem = task.system();
     let policy = params.policy(kind);
     let dt = system.dt_s();
-    let substeps = ((flight.integration_rate_hz * dt).round() as usize).max(1);
-    let h = dt / substeps as f64;
+    let mut plant = CargoPlant::new(system.params(), &flight.disturbance())?;
     let mut rng = StdRng::seed_from_u64(seed);
     let mut x = planned
         .rows
         .first()
         .map(|r| r.x.clone())
         .unwrap_or_else(|| vec![0.0; STATE_DIM]);
-    let mut accel = [0.0; INPUT_DIM];
     let max_steps = match flight.mode {
         FlightMode::OpenLoop => planned.rows.len().saturating_sub(1),
         FlightMode::ClosedLoop => (params.rollout.max_duration_s / dt).round() as usize,
@@ -472,18 +475,9 @@ pub fn fly(
                 .unwrap_or_else(|| vec![0.0; INPUT_DIM]),
             FlightMode::ClosedLoop => decide(&task, &policy, theta, &x, &mut rng).u,
         };
-        let gust: [f64; INPUT_DIM] =
-            std::array::from_fn(|_| flight.gust_m_s2 * standard_normal(&mut rng));
-        for _ in 0..substeps {
-            rk4_substep(
-                system,
-                flight.actuator_lag_s,
-                &command,
-                &gust,
-                h,
-                &mut x,
-                &mut accel,
-            );
+        plant.draw_gust(&mut rng);
+        for _ in 0..plant.substeps() {
+            plant.substep(&command, &mut x);
             let e = mass * system.relative_swing_energy_j_per_kg(&x);
             energy_j += (e - energy).max(0.0);
             energy = e;
@@ -506,51 +500,6 @@ pub fn fly(
 
 fn swing_norm(x: &[f64]) -> f64 {
     x[SWING].iter().map(|v| v * v).sum::<f64>().sqrt()
-}
-
-/// A standard normal draw (Box-Muller).
-fn standard_normal(rng: &mut StdRng) -> f64 {
-    let u1: f64 = 1.0 - rng.random::<f64>();
-    let u2: f64 = rng.random::<f64>();
-    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
-}
-
-/// One classical RK4 step of the plant `[x, a]`: `dx/dt` from the load
-/// model under the vehicle acceleration `a + gust`, `da/dt = (command - a) / lag`.
-fn rk4_substep(
-    system: &CargoSystem,
-    lag_s: f64,
-    command: &[f64],
-    gust: &[f64; INPUT_DIM],
-    h: f64,
-    x: &mut [f64],
-    accel: &mut [f64; INPUT_DIM],
-) {
-    const N: usize = STATE_DIM + INPUT_DIM;
-    let deriv = |z: &[f64; N]| -> [f64; N] {
-        let mut out = [0.0; N];
-        let a: [f64; INPUT_DIM] = std::array::from_fn(|k| z[STATE_DIM + k] + gust[k]);
-        system.derivative(&z[..STATE_DIM], &a, &mut out[..STATE_DIM]);
-        for k in 0..INPUT_DIM {
-            out[STATE_DIM + k] = (command[k] - z[STATE_DIM + k]) / lag_s;
-        }
-        out
-    };
-    let mut z = [0.0; N];
-    z[..STATE_DIM].copy_from_slice(x);
-    z[STATE_DIM..].copy_from_slice(accel);
-    let add = |z: &[f64; N], k: &[f64; N], s: f64| -> [f64; N] {
-        std::array::from_fn(|i| z[i] + s * k[i])
-    };
-    let k1 = deriv(&z);
-    let k2 = deriv(&add(&z, &k1, 0.5 * h));
-    let k3 = deriv(&add(&z, &k2, 0.5 * h));
-    let k4 = deriv(&add(&z, &k3, h));
-    for i in 0..N {
-        z[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-    }
-    x.copy_from_slice(&z[..STATE_DIM]);
-    accel.copy_from_slice(&z[STATE_DIM..]);
 }
 
 /// The Table 4 analogue for one policy.

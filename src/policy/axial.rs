@@ -1,14 +1,15 @@
 //! The three axial policies of Theorem 3.4: Manhattan (13), Convex Sum (14)
 //! and Axial Sum (15). Each costs O(d_u) samples of Q.
 
-use super::axis::{axis_maximum, AxisMaximum};
+use super::axis::{axis_maximum_regression, AxisMaximum, MAX_AXIS_SAMPLES};
 use super::{InputBox, PolicyParams};
 
 /// The input chosen, `Q` there, and how many axes had no maximum.
 pub type AxialChoice = (Vec<f64>, f64, usize);
 
 /// Eq. (12) on axis `i` through the point `p` (`p[i]` is 0 on entry and left
-/// so): samples `Q(p + t_j e_i)` at the three configured offsets.
+/// so): samples `Q(p + t_j e_i)` at the configured offsets (three, or `k`
+/// for the stochastic axis maximum).
 fn axis_through(
     q: &mut dyn FnMut(&[f64]) -> f64,
     p: &mut [f64],
@@ -18,10 +19,11 @@ fn axis_through(
     q_at_p: Option<f64>,
 ) -> AxisMaximum {
     let (lower, upper) = (bounds.lower()[i], bounds.upper()[i]);
-    let t = params.axis_points(lower, upper);
+    let points = params.axis_sample_points(lower, upper);
+    let t = points.as_slice();
     let base = p[i];
-    let mut values = [0.0; 3];
-    for (value, &tj) in values.iter_mut().zip(&t) {
+    let mut values = [0.0; MAX_AXIS_SAMPLES];
+    for (value, &tj) in values.iter_mut().zip(t) {
         *value = match q_at_p {
             Some(v) if tj == 0.0 => v,
             _ => {
@@ -31,7 +33,13 @@ fn axis_through(
         };
     }
     p[i] = base;
-    axis_maximum(t, values, lower, upper)
+    axis_maximum_regression(
+        t,
+        &values[..t.len()],
+        params.axis_sample_weights.as_deref(),
+        lower,
+        upper,
+    )
 }
 
 /// Eq. (13), the Manhattan policy: axis `n` is maximised along the line
@@ -53,11 +61,11 @@ pub fn manhattan(
 }
 
 /// Input dimensions up to this use stack scratch space (no allocation).
-const STACK_DIM: usize = 16;
+pub(crate) const STACK_DIM: usize = 16;
 
 /// Runs `f` on a zeroed scratch slice of length `d`: on the stack for small
 /// `d`, on the heap otherwise.
-fn with_scratch<R>(d: usize, f: impl FnOnce(&mut [f64]) -> R) -> R {
+pub(crate) fn with_scratch<R>(d: usize, f: impl FnOnce(&mut [f64]) -> R) -> R {
     if d <= STACK_DIM {
         f(&mut [0.0; STACK_DIM][..d])
     } else {
@@ -75,7 +83,7 @@ fn axis_maxima_through_origin(
     maxima: &mut [f64],
 ) -> usize {
     with_scratch(bounds.dim(), |p| {
-        let q0 = params.axis_sample_fractions.contains(&0.0).then(|| q(p));
+        let q0 = params.axis_shares_zero().then(|| q(p));
         let mut flat = 0;
         for (i, m) in maxima.iter_mut().enumerate() {
             let axis = axis_through(q, p, i, bounds, params, q0);

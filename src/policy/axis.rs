@@ -5,6 +5,11 @@
 //! clamped to the axis interval, is the axis maximum. The answer does not
 //! depend on which three distinct points are sampled: the paper's
 //! *consistency*.
+//!
+//! Beyond the paper, [`axis_maximum_regression`] is the stochastic case of
+//! the paper's conclusion ("instead of Lagrange interpolation, linear
+//! regression yields the coefficients"): a (weighted) least-squares
+//! parabola through `k >= 3` noisy samples, its vertex clamped likewise.
 
 /// The outcome of eq. (12) on one axis.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -68,6 +73,88 @@ pub fn axis_maximum(t: [f64; 3], q: [f64; 3], lower: f64, upper: f64) -> AxisMax
     AxisMaximum::Concave(vertex.clamp(lower, upper))
 }
 
+/// The most samples per axis the regression accepts.
+pub const MAX_AXIS_SAMPLES: usize = 64;
+
+/// The stochastic axis maximum: the least-squares parabola
+/// `q ~ c0 + c1 t + c2 t^2` through `(t[j], q[j])`, `j < k`, weighted by
+/// `weights[j]` (inverse variances, where the noise levels are known; `None`
+/// weighs every sample alike), its vertex `-c1 / (2 c2)` clamped to
+/// `[lower, upper]` as in eq. (12).
+///
+/// With `k = 3` the fit interpolates (the weights do not matter) and this
+/// returns [`axis_maximum`] bit for bit. Non-finite samples or weights, a
+/// non-positive weight, fewer than three distinct points, or a flat or
+/// convex fit give [`AxisMaximum::NoMaximum`]. Allocation-free.
+///
+/// ```
+/// use cafvi_lab::policy::axis::axis_maximum_regression;
+/// let t: Vec<f64> = (0..7).map(|j| -3.0 + j as f64).collect();
+/// let q: Vec<f64> = t.iter().map(|t| -(t - 1.0) * (t - 1.0)).collect();
+/// let m = axis_maximum_regression(&t, &q, None, -3.0, 3.0);
+/// assert!((m.choice() - 1.0).abs() < 1e-12);
+/// ```
+pub fn axis_maximum_regression(
+    t: &[f64],
+    q: &[f64],
+    weights: Option<&[f64]>,
+    lower: f64,
+    upper: f64,
+) -> AxisMaximum {
+    let k = t.len().min(q.len());
+    if k == 3 {
+        return axis_maximum([t[0], t[1], t[2]], [q[0], q[1], q[2]], lower, upper);
+    }
+    if k < 3 || !q[..k].iter().all(|v| v.is_finite()) {
+        return AxisMaximum::NoMaximum;
+    }
+    let weight = |j: usize| weights.map_or(1.0, |w| w.get(j).copied().unwrap_or(f64::NAN));
+    if (0..k).any(|j| !(weight(j).is_finite() && weight(j) > 0.0)) {
+        return AxisMaximum::NoMaximum;
+    }
+    // Centre and scale t to [-1, 1] for a well-conditioned 3 x 3 system.
+    let (t_min, t_max) = t[..k]
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    let centre = 0.5 * (t_min + t_max);
+    let half = 0.5 * (t_max - t_min);
+    if !(half > 0.0 && half.is_finite()) {
+        return AxisMaximum::NoMaximum;
+    }
+    // Normal equations: sum_j w_j phi_j phi_j^T c = sum_j w_j q_j phi_j, phi = (1, s, s^2).
+    let mut moments = [0.0; 5];
+    let mut rhs = [0.0; 3];
+    for j in 0..k {
+        let (s, w) = ((t[j] - centre) / half, weight(j));
+        let mut power = w;
+        for (m, moment) in moments.iter_mut().enumerate() {
+            *moment += power;
+            if m < 3 {
+                rhs[m] += power * q[j];
+            }
+            power *= s;
+        }
+    }
+    let gram = nalgebra::Matrix3::from_fn(|r, c| moments[r + c]);
+    let Some(coefficients) = gram.lu().solve(&nalgebra::Vector3::from(rhs)) else {
+        return AxisMaximum::NoMaximum;
+    };
+    let (c1, c2) = (coefficients[1], coefficients[2]);
+    let q_scale = q[..k].iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    // The same flatness test as eq. (12): leading coefficient times span^2
+    // (here the span of s is 2) against the samples' scale.
+    if !c2.is_finite() || c2 * 4.0 >= -FLAT_TOLERANCE * q_scale {
+        return AxisMaximum::NoMaximum;
+    }
+    let vertex = centre + half * (-c1 / (2.0 * c2));
+    if !vertex.is_finite() {
+        return AxisMaximum::NoMaximum;
+    }
+    AxisMaximum::Concave(vertex.clamp(lower, upper))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -94,6 +181,52 @@ mod tests {
         let q = |t: f64| -(t - 10.0) * (t - 10.0);
         let m = axis_maximum([-3.0, 0.0, 3.0], [q(-3.0), q(0.0), q(3.0)], -3.0, 3.0);
         assert_eq!(m, AxisMaximum::Concave(3.0));
+    }
+
+    #[test]
+    fn regression_with_three_points_is_eq_12_bit_for_bit() {
+        let (t, q) = ([-3.0, 0.5, 3.0], [-2.0, 1.25, -7.5]);
+        assert_eq!(
+            axis_maximum_regression(&t, &q, Some(&[1.0, 9.0, 0.1]), -3.0, 3.0),
+            axis_maximum(t, q, -3.0, 3.0)
+        );
+    }
+
+    #[test]
+    fn weights_pull_the_fit_toward_the_trusted_samples() {
+        // Exact samples of -(t - 1)^2 except one outlier at t = 3.
+        let t = [-3.0, -2.0, -1.0, 0.0, 1.0, 2.0, 3.0];
+        let mut q = t.map(|t: f64| -(t - 1.0) * (t - 1.0));
+        q[6] += 20.0;
+        let plain = axis_maximum_regression(&t, &q, None, -3.0, 3.0).choice();
+        let mut w = [1.0; 7];
+        w[6] = 1e-9;
+        let weighted = axis_maximum_regression(&t, &q, Some(&w), -3.0, 3.0).choice();
+        assert!((weighted - 1.0).abs() < 1e-6, "weighted {weighted}");
+        assert!((plain - 1.0).abs() > 0.1, "plain {plain}");
+    }
+
+    #[test]
+    fn bad_regression_inputs_have_no_maximum() {
+        let t = [-1.0, -0.5, 0.0, 0.5, 1.0];
+        let q = [-1.0, -0.25, 0.0, -0.25, -1.0];
+        assert_eq!(
+            axis_maximum_regression(&t, &q, Some(&[1.0, 1.0, -1.0, 1.0, 1.0]), -1.0, 1.0),
+            AxisMaximum::NoMaximum
+        );
+        assert_eq!(
+            axis_maximum_regression(&[0.0; 5], &q, None, -1.0, 1.0),
+            AxisMaximum::NoMaximum
+        );
+        assert_eq!(
+            axis_maximum_regression(&t[..2], &q[..2], None, -1.0, 1.0),
+            AxisMaximum::NoMaximum
+        );
+        let convex = q.map(|v| -v);
+        assert_eq!(
+            axis_maximum_regression(&t, &convex, None, -1.0, 1.0),
+            AxisMaximum::NoMaximum
+        );
     }
 
     #[test]

@@ -232,6 +232,14 @@ pub struct PolicyParams {
     pub hoot_levels: usize,
     /// HOO's sample budget; `None` means HOOT's, `hoot_levels * hoot_points^d_u`.
     pub hoo_budget: Option<usize>,
+    /// Beyond the paper: samples per axis `k` of the axial policies. 3 is
+    /// eq. (12) at `axis_sample_fractions`; `k > 3` fits a least-squares
+    /// parabola ([`axis::axis_maximum_regression`]) to `k` points spread
+    /// evenly over the axis (fractions `-1 + 2j / (k - 1)`), for a noisy Q.
+    pub axis_samples: usize,
+    /// Beyond the paper: the regression's weights per sample point (inverse
+    /// variances, where the noise levels are known); `None` weighs alike.
+    pub axis_sample_weights: Option<Vec<f64>>,
 }
 
 impl Default for PolicyParams {
@@ -243,6 +251,8 @@ impl Default for PolicyParams {
             hoot_points: 11,
             hoot_levels: 3,
             hoo_budget: None,
+            axis_samples: 3,
+            axis_sample_weights: None,
         }
     }
 }
@@ -253,18 +263,25 @@ pub const MAX_SAMPLES_PER_DECISION: u64 = 50_000_000;
 impl PolicyParams {
     /// The number of samples of Q one decision takes at input dimension
     /// `d_u`, or `None` when it overflows. For Convex Sum and Axial Sum this
-    /// counts `Q(0)` once for all axes; an axis with a bound at 0 costs one
-    /// sample more (see [`PolicyParams::axis_points`]).
+    /// counts `Q(0)` once for all axes when 0 is a sample point; an axis
+    /// with a bound at 0 may cost one sample more or less (see
+    /// [`PolicyParams::axis_sample_points`]).
     pub fn samples_per_decision(&self, kind: PolicyKind, d_u: usize) -> Option<u64> {
         let d = d_u as u64;
-        let shares_zero = self.axis_sample_fractions.contains(&0.0);
+        let k = self.axis_samples as u64;
+        let shares_zero = self.axis_shares_zero();
         let grid = |points: usize| (points as u64).checked_pow(u32::try_from(d_u).ok()?);
+        // k d + extra, or (k - 1) d + extra where Q(0) is shared.
+        let axial = |extra_shared: u64, extra: u64| {
+            let per_axis = if shares_zero { k.checked_sub(1)? } else { k };
+            per_axis
+                .checked_mul(d)?
+                .checked_add(if shares_zero { extra_shared } else { extra })
+        };
         match kind {
-            PolicyKind::Manhattan => Some(3 * d + 1),
-            PolicyKind::ConvexSum if shares_zero => Some(2 * d + 2),
-            PolicyKind::ConvexSum => Some(3 * d + 1),
-            PolicyKind::AxialSum if shares_zero => Some(2 * d + 3),
-            PolicyKind::AxialSum => Some(3 * d + 2),
+            PolicyKind::Manhattan => k.checked_mul(d)?.checked_add(1),
+            PolicyKind::ConvexSum => axial(2, 1),
+            PolicyKind::AxialSum => axial(3, 2),
             PolicyKind::Discrete => grid(self.discrete_points),
             PolicyKind::Hoot => grid(self.hoot_points)?.checked_mul(self.hoot_levels as u64),
             PolicyKind::Hoo => match self.hoo_budget {
@@ -276,6 +293,27 @@ impl PolicyParams {
 
     /// Checks these settings for a policy at input dimension `d_u`.
     pub fn validate(&self, kind: PolicyKind, d_u: usize) -> Result<(), PolicyError> {
+        if !(3..=axis::MAX_AXIS_SAMPLES).contains(&self.axis_samples) {
+            return Err(PolicyError(format!(
+                "axis samples k must be in [3, {}], got {}",
+                axis::MAX_AXIS_SAMPLES,
+                self.axis_samples
+            )));
+        }
+        if let Some(w) = &self.axis_sample_weights {
+            if w.len() != self.axis_samples {
+                return Err(PolicyError(format!(
+                    "axis sample weights: {} given for k = {}",
+                    w.len(),
+                    self.axis_samples
+                )));
+            }
+            if w.iter().any(|x| !x.is_finite() || *x <= 0.0) {
+                return Err(PolicyError(
+                    "axis sample weights must be finite and > 0".into(),
+                ));
+            }
+        }
         let f = self.axis_sample_fractions;
         if f.iter()
             .any(|s| !s.is_finite() || !(-1.0..=1.0).contains(s))
@@ -347,6 +385,57 @@ impl PolicyParams {
         } else {
             t
         }
+    }
+
+    /// Whether `Q(0)` is one of the axis samples (and shared between axes).
+    pub(crate) fn axis_shares_zero(&self) -> bool {
+        if self.axis_samples == 3 {
+            self.axis_sample_fractions.contains(&0.0)
+        } else {
+            self.axis_samples % 2 == 1
+        }
+    }
+
+    /// The `k = axis_samples` offsets `t_j` for an axis `[lower, upper]`:
+    /// [`Self::axis_points`] for `k = 3`, else the fractions
+    /// `-1 + 2j / (k - 1)` mapped as there (`lower`, ..., 0, ..., `upper`), or
+    /// `k` evenly spaced points where a bound is 0.
+    pub fn axis_sample_points(&self, lower: f64, upper: f64) -> AxisPoints {
+        let mut points = AxisPoints {
+            t: [0.0; axis::MAX_AXIS_SAMPLES],
+            k: self.axis_samples.clamp(3, axis::MAX_AXIS_SAMPLES),
+        };
+        if points.k == 3 {
+            points.t[..3].copy_from_slice(&self.axis_points(lower, upper));
+            return points;
+        }
+        let last = (points.k - 1) as f64;
+        for (j, t) in points.t[..points.k].iter_mut().enumerate() {
+            let s = -1.0 + 2.0 * j as f64 / last;
+            *t = if lower == 0.0 || upper == 0.0 {
+                lower + (upper - lower) * j as f64 / last
+            } else if s < 0.0 {
+                -s * lower
+            } else {
+                s * upper
+            };
+        }
+        points
+    }
+}
+
+/// The sample offsets along one axis (at most [`axis::MAX_AXIS_SAMPLES`],
+/// on the stack).
+#[derive(Clone, Copy, Debug)]
+pub struct AxisPoints {
+    t: [f64; axis::MAX_AXIS_SAMPLES],
+    k: usize,
+}
+
+impl AxisPoints {
+    /// The offsets.
+    pub fn as_slice(&self) -> &[f64] {
+        &self.t[..self.k]
     }
 }
 

@@ -8,8 +8,14 @@
 //! value is opaque, exactly like a simulator's internal cache.
 //!
 //! - [`cargo`]: the quadrotor with a suspended load (Sec. 4.2, SPEC section 3).
+//! - [`noise`]: Gaussian process and observation noise on any system.
+//! - [`plant`]: the system a controller flies, when it is not its model.
+//! - [`cargo_plant`]: the cargo plant with lag, gusts and other constants.
 
 pub mod cargo;
+pub mod cargo_plant;
+pub mod noise;
+pub mod plant;
 
 use crate::policy::InputBox;
 

@@ -13,6 +13,7 @@ pub mod cargo;
 pub mod rollout;
 
 use crate::policy::{Decision, Policy, PolicyError};
+use crate::system::noise::NoiseModel;
 use crate::system::ControlAffine;
 use crate::value::QuadraticBasis;
 use rand::rngs::StdRng;
@@ -120,12 +121,30 @@ pub fn decide_prepared<T: Task>(
     prepared: &<T::System as ControlAffine>::Prepared,
     rng: &mut StdRng,
 ) -> Decision {
+    decide_stochastic(task, policy, theta, prepared, None, rng)
+}
+
+/// [`decide_prepared`] on the stochastic generative model `D(x, u) + w`
+/// (beyond the paper, [`crate::system::noise`]): every sample of Q draws its
+/// own process noise `w` from `noise`'s generator. `None`, or a noise model
+/// whose process noise is zero, samples exactly as [`decide_prepared`].
+pub fn decide_stochastic<T: Task>(
+    task: &T,
+    policy: &Policy,
+    theta: &[f64],
+    prepared: &<T::System as ControlAffine>::Prepared,
+    mut noise: Option<(&NoiseModel, &mut StdRng)>,
+    rng: &mut StdRng,
+) -> Decision {
     let system = task.system();
     let basis = task.basis();
     let mut buffer = [0.0; MAX_STATE_DIM];
     let x_next = &mut buffer[..system.state_dim()];
     let mut q = |u: &[f64]| {
         system.step_prepared(prepared, u, x_next);
+        if let Some((model, noise_rng)) = noise.as_mut() {
+            model.perturb_process(noise_rng, x_next);
+        }
         basis.value(theta, x_next)
     };
     policy.decide(&mut q, system.input_bounds(), rng)

@@ -3,9 +3,18 @@
 //!
 //! [`Rollout`] is steppable (one decision per [`Rollout::step`]) for a UI
 //! that animates as it plans; [`Rollout::run`] plans the whole trajectory.
+//!
+//! Beyond the paper, a rollout may run under noise and on a plant other
+//! than its model ([`Rollout::set_noise`], [`Rollout::set_plant`]): the
+//! policy decides from the observed state (the true one plus observation
+//! noise), sampling its model with process noise, and the plant advances
+//! the true state, plus process noise. Without either, it is the paper's
+//! planner bit for bit.
 
-use super::{decide, validate_task, Task};
+use super::{decide_stochastic, validate_task, Task, MAX_STATE_DIM};
 use crate::policy::{Policy, PolicyError};
+use crate::system::noise::NoiseModel;
+use crate::system::plant::Plant;
 use crate::system::ControlAffine;
 use rand::rngs::StdRng;
 use rand::SeedableRng;
@@ -103,6 +112,9 @@ pub struct Rollout<T: Task> {
     trajectory: Trajectory,
     steps: u64,
     max_steps: u64,
+    noise: NoiseModel,
+    noise_rng: StdRng,
+    plant: Option<Box<dyn Plant>>,
 }
 
 impl<T: Task> Rollout<T> {
@@ -157,6 +169,9 @@ impl<T: Task> Rollout<T> {
             },
             steps: 0,
             max_steps,
+            noise: NoiseModel::none(),
+            noise_rng: StdRng::seed_from_u64(seed),
+            plant: None,
         };
         rollout.check_end();
         Ok(rollout)
@@ -193,27 +208,64 @@ impl<T: Task> Rollout<T> {
         &self.trajectory
     }
 
+    /// Runs from here on under `noise`, its draws from `seed`'s stream.
+    pub fn set_noise(&mut self, noise: NoiseModel, seed: u64) -> Result<(), PolicyError> {
+        noise.validate(self.task.system().state_dim())?;
+        self.noise = noise;
+        self.noise_rng = StdRng::seed_from_u64(seed ^ 0x4e4f_4953_4520_5257);
+        Ok(())
+    }
+
+    /// Advances the true state with `plant` from here on (`None`: the model).
+    pub fn set_plant(&mut self, plant: Option<Box<dyn Plant>>) {
+        self.plant = plant;
+    }
+
+    /// [`Self::set_noise`] and [`Self::set_plant`] on a new rollout.
+    pub fn with_disturbances(
+        mut self,
+        noise: NoiseModel,
+        plant: Option<Box<dyn Plant>>,
+        seed: u64,
+    ) -> Result<Self, PolicyError> {
+        self.set_noise(noise, seed)?;
+        self.set_plant(plant);
+        Ok(self)
+    }
+
     /// One decision and one transition; returns the new row, or `None` once
     /// the rollout has stopped.
     pub fn step(&mut self) -> Option<&TrajectoryRow> {
         if self.is_finished() {
             return None;
         }
+        let system = self.task.system();
         let rows = &mut self.trajectory.rows;
         let last = rows.last_mut().expect("a trajectory has a start row");
-        let decision = decide(
+        let mut observed = [0.0; MAX_STATE_DIM];
+        let observed = &mut observed[..last.x.len()];
+        observed.copy_from_slice(&last.x);
+        self.noise
+            .perturb_observation(&mut self.noise_rng, observed);
+        let process = (!self.noise.process_is_zero()).then_some((&self.noise, &mut self.noise_rng));
+        let decision = decide_stochastic(
             &self.task,
             &self.policy,
             &self.theta,
-            &last.x,
+            &system.prepare(observed),
+            process,
             &mut self.rng,
         );
         let mut x_next = vec![0.0; last.x.len()];
-        self.task.system().step(&last.x, &decision.u, &mut x_next);
+        match &mut self.plant {
+            Some(plant) => plant.advance(&last.x, &decision.u, &mut x_next, &mut self.noise_rng),
+            None => system.step(&last.x, &decision.u, &mut x_next),
+        }
+        self.noise.perturb_process(&mut self.noise_rng, &mut x_next);
         self.trajectory.samples += decision.samples;
         last.u = Some(decision.u);
         self.steps += 1;
-        let t_s = self.steps as f64 * self.task.system().dt_s();
+        let t_s = self.steps as f64 * system.dt_s();
         rows.push(TrajectoryRow {
             t_s,
             x: x_next,
