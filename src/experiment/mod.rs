@@ -4,4 +4,5 @@
 pub mod cargo;
 pub mod fig3;
 pub mod fig4;
+pub mod rendezvous;
 pub mod table2;

@@ -11,11 +11,13 @@
 //! - [`noise`]: Gaussian process and observation noise on any system.
 //! - [`plant`]: the system a controller flies, when it is not its model.
 //! - [`cargo_plant`]: the cargo plant with lag, gusts and other constants.
+//! - [`rendezvous`]: `N` such vehicles and `M` ground robots (Sec. 4.3).
 
 pub mod cargo;
 pub mod cargo_plant;
 pub mod noise;
 pub mod plant;
+pub mod rendezvous;
 
 use crate::policy::InputBox;
 

@@ -7,9 +7,11 @@
 //! unchanged.
 //!
 //! - [`cargo`]: the swing-free cargo delivery of Sec. 4.2.
+//! - [`rendezvous`]: the rendezvous of Sec. 4.3, for `N` vehicles and `M` robots.
 //! - [`rollout`]: the closed-loop planner at the model's rate.
 
 pub mod cargo;
+pub mod rendezvous;
 pub mod rollout;
 
 use crate::policy::{Decision, Policy, PolicyError};
@@ -20,8 +22,13 @@ use rand::rngs::StdRng;
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
 
-/// The largest state dimension the allocation-free inner loop supports.
-pub const MAX_STATE_DIM: usize = 64;
+/// The largest state dimension the allocation-free inner loop serves from
+/// the stack; larger states (the many-vehicle rendezvous) take one heap
+/// buffer per decision.
+pub const MAX_STACK_STATE_DIM: usize = 64;
+
+/// The largest state dimension a task may have.
+pub const MAX_STATE_DIM: usize = 1024;
 
 /// A constraint-balancing task on a control-affine system (Sec. 3.1).
 pub trait Task: Clone + Send + Sync {
@@ -138,8 +145,15 @@ pub fn decide_stochastic<T: Task>(
 ) -> Decision {
     let system = task.system();
     let basis = task.basis();
-    let mut buffer = [0.0; MAX_STATE_DIM];
-    let x_next = &mut buffer[..system.state_dim()];
+    let d_x = system.state_dim();
+    let mut stack = [0.0; MAX_STACK_STATE_DIM];
+    let mut heap = Vec::new();
+    let x_next = if d_x <= MAX_STACK_STATE_DIM {
+        &mut stack[..d_x]
+    } else {
+        heap.resize(d_x, 0.0);
+        &mut heap[..]
+    };
     let mut q = |u: &[f64]| {
         system.step_prepared(prepared, u, x_next);
         if let Some((model, noise_rng)) = noise.as_mut() {

@@ -2,17 +2,20 @@
 //! `fig5`, `table4`. Timing, threads (rayon), files and progress live here;
 //! the experiments themselves are `cafvi_lab::experiment::cargo`.
 
+use crate::rendezvous_cmds::{self, RendezvousArgs};
 use crate::{print_json, progress, CliError};
 use cafvi_lab::experiment::cargo::{
     self as cargo, CargoExperimentParams, Fig5Row, FlightMode, FlightParams, StartRule, Table3Row,
     Table4Row,
 };
+use cafvi_lab::learn::LearnParams;
 use cafvi_lab::learn::{FitRule, LearnOutcome, LearnStatus, Learner};
-use cafvi_lab::policy::{PolicyError, PolicyKind};
+use cafvi_lab::policy::{Policy, PolicyError, PolicyKind};
 use cafvi_lab::system::cargo::{SwingStep, INPUT_NAMES, STATE_NAMES};
 use cafvi_lab::task::cargo::{
     weak_velocity_weight, CargoMetrics, RewardWeights, WEAK_VELOCITY_RATIO,
 };
+use cafvi_lab::task::Task;
 use clap::{Args, ValueEnum};
 use rayon::prelude::*;
 use serde_json::json;
@@ -25,7 +28,7 @@ use std::time::Instant;
 pub enum TaskName {
     /// The swing-free cargo delivery of Sec. 4.2.
     Cargo,
-    /// The rendezvous of Sec. 4.3 (not built yet).
+    /// The rendezvous of Sec. 4.3 (`--vehicles N --robots M`).
     Rendezvous,
 }
 
@@ -55,52 +58,52 @@ pub enum FitName {
 pub struct CargoArgs {
     /// A JSON file with a full `CargoExperimentParams` (flags override it).
     #[arg(long)]
-    params: Option<PathBuf>,
+    pub(crate) params: Option<PathBuf>,
     /// Reward preset (before --weights).
     #[arg(long, value_enum)]
-    preset: Option<Preset>,
-    /// Reward weights c1,c2,c3,c4,cv,cw (position, swing, negative z, goal bonus, velocity, swing rate).
+    pub(crate) preset: Option<Preset>,
+    /// Reward weights c1,c2,c3,c4,cv,cw (position, swing, negative z, goal bonus, velocity, swing rate); rendezvous: c1,c2,cv,cw,cg (distances, swing, vehicle velocity, swing rate, robot velocity).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
-    weights: Option<Vec<f64>>,
+    pub(crate) weights: Option<Vec<f64>>,
     /// Discount gamma in [0, 1).
     #[arg(long)]
-    gamma: Option<f64>,
+    pub(crate) gamma: Option<f64>,
     /// States per iteration n_s.
     #[arg(long)]
-    n_s: Option<usize>,
+    pub(crate) n_s: Option<usize>,
     /// Iteration cap.
     #[arg(long)]
-    max_iterations: Option<usize>,
+    pub(crate) max_iterations: Option<usize>,
     /// Relative stop rule on |theta_l - theta_{l-1}|.
     #[arg(long)]
-    eps: Option<f64>,
+    pub(crate) eps: Option<f64>,
     /// Sampling box half-widths p,v,eta,eta_dot (m, m/s, rad, rad/s).
     #[arg(long = "box", value_delimiter = ',')]
-    sampling_box: Option<Vec<f64>>,
+    pub(crate) sampling_box: Option<Vec<f64>>,
     /// Keep one state set drawn once (SPEC's proposal) instead of drawing a fresh set every iteration.
     #[arg(long)]
-    fixed_states: bool,
+    pub(crate) fixed_states: bool,
     /// The fit of line 12.
     #[arg(long, value_enum)]
-    fit: Option<FitName>,
+    pub(crate) fit: Option<FitName>,
     /// Beyond the paper: share of states drawn near the goal.
     #[arg(long)]
-    near_goal: Option<f64>,
+    pub(crate) near_goal: Option<f64>,
     /// Time step dt in s.
     #[arg(long)]
-    dt: Option<f64>,
+    pub(crate) dt: Option<f64>,
     /// Use eq. (16)'s printed explicit swing step instead of semi-implicit Euler.
     #[arg(long)]
-    printed_step: bool,
+    pub(crate) printed_step: bool,
     /// Start position x,y,z in m (default: a point on the 3 m upper hemisphere per seed).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
-    start: Option<Vec<f64>>,
+    pub(crate) start: Option<Vec<f64>>,
     /// Trajectory cap in s.
     #[arg(long)]
-    max_duration: Option<f64>,
+    pub(crate) max_duration: Option<f64>,
     /// Plan with a non-viable theta too (labelled).
     #[arg(long)]
-    plan_non_viable: bool,
+    pub(crate) plan_non_viable: bool,
 }
 
 impl CargoArgs {
@@ -189,20 +192,11 @@ impl CargoArgs {
     }
 }
 
-fn require_cargo(task: TaskName) -> Result<(), CliError> {
-    match task {
-        TaskName::Cargo => Ok(()),
-        TaskName::Rendezvous => Err(CliError::Input(
-            "task rendezvous is not built yet (issue 5)".into(),
-        )),
-    }
-}
-
-fn parse_policy(name: &str) -> Result<PolicyKind, CliError> {
+pub(crate) fn parse_policy(name: &str) -> Result<PolicyKind, CliError> {
     Ok(name.parse::<PolicyKind>()?)
 }
 
-fn status_text(status: &LearnStatus) -> String {
+pub(crate) fn status_text(status: &LearnStatus) -> String {
     match status {
         LearnStatus::Running => "running".into(),
         LearnStatus::Converged => "converged".into(),
@@ -212,18 +206,14 @@ fn status_text(status: &LearnStatus) -> String {
 }
 
 /// One learning run, stepped here so that a progress bar can follow it.
-fn learn_with_progress(
-    params: &CargoExperimentParams,
-    kind: PolicyKind,
+pub(crate) fn learn_with_progress<T: Task>(
+    task: T,
+    policy: Policy,
+    params: &LearnParams,
     seed: u64,
 ) -> Result<LearnOutcome, CliError> {
-    let mut learner = Learner::new(
-        params.task()?,
-        params.policy(kind),
-        params.learn.clone(),
-        seed,
-    )?;
-    let bar = progress(params.learn.max_iterations as u64, "learn");
+    let mut learner = Learner::new(task, policy, params.clone(), seed)?;
+    let bar = progress(params.max_iterations as u64, "learn");
     while learner.step().is_some() {
         bar.inc(1);
     }
@@ -248,14 +238,30 @@ pub struct LearnArgs {
     json: bool,
     #[command(flatten)]
     cargo: CargoArgs,
+    #[command(flatten)]
+    rendezvous: RendezvousArgs,
 }
 
 pub fn learn(args: LearnArgs) -> Result<(), CliError> {
-    require_cargo(args.task)?;
+    if args.task == TaskName::Rendezvous {
+        return rendezvous_cmds::learn(
+            &args.cargo,
+            &args.rendezvous,
+            &args.policy,
+            args.seed,
+            args.json,
+        );
+    }
+    args.rendezvous.refuse_for_cargo()?;
     let kind = parse_policy(&args.policy)?;
     let params = args.cargo.resolve()?;
     let t0 = Instant::now();
-    let outcome = learn_with_progress(&params, kind, args.seed)?;
+    let outcome = learn_with_progress(
+        params.task()?,
+        params.policy(kind),
+        &params.learn,
+        args.seed,
+    )?;
     let learning_time_s = t0.elapsed().as_secs_f64();
     if args.json {
         print_json(&json!({
@@ -288,24 +294,26 @@ pub fn learn(args: LearnArgs) -> Result<(), CliError> {
 pub struct PlanArgs {
     /// The task.
     #[arg(long, value_enum, default_value = "cargo")]
-    task: TaskName,
+    pub(crate) task: TaskName,
     /// The policy.
     #[arg(long, default_value = "convex-sum")]
-    policy: String,
+    pub(crate) policy: String,
     /// The seed (learning when --theta is absent, the start, HOO).
     #[arg(long, default_value_t = 0)]
-    seed: u64,
+    pub(crate) seed: u64,
     /// theta to plan with (comma-separated); learned with --policy from --seed when absent.
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
-    theta: Option<Vec<f64>>,
+    pub(crate) theta: Option<Vec<f64>>,
     /// Write the trajectory as CSV here.
     #[arg(long)]
-    csv: Option<PathBuf>,
+    pub(crate) csv: Option<PathBuf>,
     /// Print JSON on stdout.
     #[arg(long)]
-    json: bool,
+    pub(crate) json: bool,
     #[command(flatten)]
-    cargo: CargoArgs,
+    pub(crate) cargo: CargoArgs,
+    #[command(flatten)]
+    pub(crate) rendezvous: RendezvousArgs,
 }
 
 fn metrics_json(m: &CargoMetrics) -> serde_json::Value {
@@ -317,13 +325,21 @@ fn metrics_json(m: &CargoMetrics) -> serde_json::Value {
 }
 
 pub fn plan(args: PlanArgs) -> Result<(), CliError> {
-    require_cargo(args.task)?;
+    if args.task == TaskName::Rendezvous {
+        return rendezvous_cmds::plan(&args);
+    }
+    args.rendezvous.refuse_for_cargo()?;
     let kind = parse_policy(&args.policy)?;
     let params = args.cargo.resolve()?;
     let (theta, viable, learned) = match &args.theta {
         Some(t) => (t.clone(), cafvi_lab::value::is_viable(t), false),
         None => {
-            let outcome = learn_with_progress(&params, kind, args.seed)?;
+            let outcome = learn_with_progress(
+                params.task()?,
+                params.policy(kind),
+                &params.learn,
+                args.seed,
+            )?;
             if let LearnStatus::Diverged(reason) = &outcome.status {
                 return Err(CliError::Run(format!(
                     "learning diverged ({reason}); refusing to plan"
@@ -350,7 +366,12 @@ pub fn plan(args: PlanArgs) -> Result<(), CliError> {
     }
     let m = CargoMetrics::of(&trajectory);
     if let Some(path) = &args.csv {
-        write_trajectory_csv(path, &trajectory)?;
+        let names: Vec<&str> = STATE_NAMES
+            .iter()
+            .chain(INPUT_NAMES.iter())
+            .copied()
+            .collect();
+        write_trajectory_csv(path, &trajectory, &names, INPUT_NAMES.len())?;
     }
     if args.json {
         let mut v = metrics_json(&m);
@@ -376,13 +397,16 @@ pub fn plan(args: PlanArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-/// Writes `t`, the state columns and the input columns, one row per step.
-fn write_trajectory_csv(
+/// Writes `t`, the state columns and the input columns (`names`, the last
+/// `inputs` of them inputs), one row per step.
+pub(crate) fn write_trajectory_csv(
     path: &PathBuf,
     trajectory: &cafvi_lab::task::rollout::Trajectory,
+    names: &[&str],
+    inputs: usize,
 ) -> Result<(), CliError> {
     let mut text = String::from("t");
-    for name in STATE_NAMES.iter().chain(INPUT_NAMES.iter()) {
+    for name in names {
         text.push(',');
         text.push_str(name);
     }
@@ -394,7 +418,7 @@ fn write_trajectory_csv(
         }
         match &row.u {
             Some(u) => u.iter().for_each(|v| text.push_str(&format!(",{v}"))),
-            None => text.push_str(&",".repeat(INPUT_NAMES.len())),
+            None => text.push_str(&",".repeat(inputs)),
         }
         text.push('\n');
     }

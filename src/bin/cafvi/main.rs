@@ -6,6 +6,7 @@
 mod cargo_cmds;
 mod figure;
 mod policies;
+mod rendezvous_cmds;
 
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -40,6 +41,8 @@ enum Command {
     Fig5(cargo_cmds::Fig5Args),
     /// Table 4 analogue: fly the plans on a higher-fidelity plant.
     Table4(cargo_cmds::Table4Args),
+    /// Sec. 4.3: the rendezvous of N vehicles with loads and M ground robots, per policy.
+    Rendezvous(rendezvous_cmds::RendezvousCmdArgs),
 }
 
 /// A failure, with the exit status it maps to.
@@ -108,6 +111,7 @@ fn main() -> ExitCode {
         Command::Table3(args) => cargo_cmds::table3(args),
         Command::Fig5(args) => cargo_cmds::fig5(args),
         Command::Table4(args) => cargo_cmds::table4(args),
+        Command::Rendezvous(args) => rendezvous_cmds::rendezvous(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
