@@ -14,16 +14,13 @@ use super::cargo_plots::fig6_ui;
 use super::cargo_runs::{CargoRuns, PlanState, ThetaOrigin, ThetaPlan, BORROWED_FROM};
 use super::cargo_scene::cargo_scene_ui;
 use super::fields::{f64_field_ui, refusal_ui, u64_field_ui};
+use super::frame_stats::WORK_BUDGET;
 use super::learned_theta::{LearnedTheta, SharedTheta};
 use super::palette::{policy_color, policy_label_ui};
 use super::scene3d::OrbitCamera;
 use super::{Nav, Panel};
 use crate::policy::PolicyKind;
 use serde::{Deserialize, Serialize};
-use web_time::Duration;
-
-/// The time learning and planning may take per frame.
-pub const FRAME_BUDGET: Duration = Duration::from_millis(8);
 
 /// The label of the playback time: `"t = 1.23 s of 9.61 s"` (tests read it).
 pub fn time_label(t_s: f64, end_s: f64) -> String {
@@ -317,7 +314,7 @@ impl Panel for CargoPanel {
         let mut working = false;
         if let Some(runs) = &mut self.runs {
             if !runs.is_finished() {
-                runs.work(FRAME_BUDGET);
+                runs.work(WORK_BUDGET);
                 working = true;
             }
         }

@@ -10,6 +10,7 @@
 //! smooth even when one Discrete or HOOT iteration takes many frames.
 
 use super::fields::refusal_ui;
+use super::frame_stats::WORK_BUDGET;
 use super::learned_theta::{LearnedTheta, SharedTheta};
 use super::learner_controls::{learner_controls_ui, LearnerSettings};
 use super::learner_plots::{learning_curve_ui, theta_plot_ui};
@@ -18,11 +19,6 @@ use super::{Nav, Panel};
 use crate::learn::{LearnStatus, Learner};
 use crate::task::cargo::CargoTask;
 use crate::task::Task;
-use web_time::Duration;
-
-/// The time the learner may take per frame (at least one part of an
-/// iteration runs).
-pub const FRAME_BUDGET: Duration = Duration::from_millis(8);
 
 /// The label of the iteration count: `"Iteration 12 / 300"` (tests read it).
 pub fn iteration_label(iteration: usize, max: usize) -> String {
@@ -109,7 +105,7 @@ impl LearnerPanel {
         let Some(timed) = &mut self.learner else {
             return 0;
         };
-        let steps = timed.work(FRAME_BUDGET, max_iterations);
+        let steps = timed.work(WORK_BUDGET, max_iterations);
         self.residuals.extend(steps.iter().map(|s| s.residual));
         steps.len()
     }

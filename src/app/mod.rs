@@ -50,6 +50,7 @@ mod fields;
 mod fig2_view;
 mod fig3_job;
 mod fig4_job;
+mod frame_stats;
 pub mod heatmap;
 pub mod learned_theta;
 mod learner;

@@ -7,6 +7,7 @@
 
 use super::fig2_view::Fig2Data;
 use super::fig3_job::Fig3Job;
+use super::frame_stats::WORK_BUDGET;
 use super::heatmap::{colour_bar_ui, grid_image, HeatMap};
 use super::policies_controls::{self, PoliciesSettings};
 use super::table2_view::table2_ui;
@@ -16,9 +17,6 @@ use crate::experiment::table2::{table2, Table2Row};
 use crate::policy::InputBox;
 use egui::{TextureHandle, TextureOptions, Vec2};
 use web_time::Duration;
-
-/// The time the grid may take per frame.
-const FRAME_BUDGET: Duration = Duration::from_millis(6);
 
 /// The titles of the four maps, as in the paper's Fig. 3 (a)-(d).
 const TITLES: [&str; 4] = [
@@ -335,7 +333,7 @@ impl Panel for PoliciesPanel {
         let Some(job) = self.job.as_mut() else {
             return;
         };
-        if job.step(FRAME_BUDGET) {
+        if job.step(WORK_BUDGET) {
             if let Some(grid) = self.job.take().and_then(Fig3Job::finish) {
                 self.shown = Shown::new(grid);
             }

@@ -1,11 +1,13 @@
 //! [`LabApp`]: the eframe app around the panels: top bar, tabs, dark/light
 //! switch, notes, persistence and, on the web, the URL hash.
 
+use super::frame_stats::FrameStats;
 use super::notes::Notes;
 use super::route::{route_from_hash, Route};
 use super::state::{decode_state, encode_state, AppState, STORAGE_KEY};
 use super::theme::theme_switch_ui;
 use super::{panels, Nav, Panel, PanelInfo, ThemeChoice};
+use web_time::Instant;
 
 /// What the lab finds when it starts.
 #[derive(Clone, Debug, Default)]
@@ -34,6 +36,10 @@ pub struct LabApp {
     /// The URL hash as last seen or written, on the web.
     #[cfg(target_arch = "wasm32")]
     seen_hash: Option<String>,
+    /// When this frame's logic began.
+    frame_start: Option<Instant>,
+    /// The lab's own work per frame.
+    frame_stats: FrameStats,
 }
 
 impl LabApp {
@@ -100,6 +106,8 @@ impl LabApp {
             save_now,
             #[cfg(target_arch = "wasm32")]
             seen_hash: None,
+            frame_start: None,
+            frame_stats: FrameStats::default(),
         };
         match app.route(start.url_hash.as_deref().unwrap_or_default()) {
             Route::Empty => {
@@ -270,6 +278,7 @@ impl LabApp {
 
 impl eframe::App for LabApp {
     fn logic(&mut self, ctx: &egui::Context, _frame: &mut eframe::Frame) {
+        self.frame_start = Some(Instant::now());
         #[cfg(target_arch = "wasm32")]
         self.sync_url_hash();
         if self.applied_theme != Some(self.theme) {
@@ -293,6 +302,11 @@ impl eframe::App for LabApp {
         if !self.started {
             self.started = true;
             log::info!("cafvi-lab started");
+        }
+        if let Some(start) = self.frame_start.take() {
+            if let Some(summary) = self.frame_stats.record(start.elapsed().as_secs_f64()) {
+                log::info!("{summary}");
+            }
         }
     }
 

@@ -4,5 +4,7 @@
 pub mod cargo;
 pub mod fig3;
 pub mod fig4;
+pub mod quadratic_problems;
 pub mod rendezvous;
 pub mod table2;
+pub mod timing;

@@ -5,24 +5,13 @@
 //
 //   node tests/browser/run.mjs [DIST_DIR]      (default: dist)
 //
-// Environment: CHROMIUM (default /usr/bin/chromium); CAFVI_WEBGPU=1 tries the
-// WebGPU path on SwiftShader instead of the default WebGL2 fallback.
+// Environment: see harness.mjs.
 
-import { createServer } from "node:http";
-import {
-  mkdirSync,
-  mkdtempSync,
-  readdirSync,
-  readFileSync,
-  rmSync,
-  statSync,
-  writeFileSync,
-} from "node:fs";
-import { tmpdir } from "node:os";
-import { extname, join, normalize, resolve, sep } from "node:path";
+import { mkdirSync, readdirSync, rmSync, statSync, writeFileSync } from "node:fs";
+import { join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
 import { inflateSync } from "node:zlib";
-import { chromium } from "playwright-core";
+import { BLANK, chromiumArgs, launch, serve } from "./harness.mjs";
 
 const REPO = resolve(fileURLToPath(new URL("../..", import.meta.url)));
 const DIST = resolve(process.argv[2] ?? join(REPO, "dist"));
@@ -33,43 +22,6 @@ const VIEWPORT = { width: 1280, height: 800 };
 // The "Light" button of the top bar (the dark/light switch comes first),
 // in CSS pixels at device scale factor 1.
 const LIGHT_BUTTON = { x: 84, y: 14 };
-
-const MIME = {
-  ".html": "text/html; charset=utf-8",
-  ".js": "text/javascript; charset=utf-8",
-  ".wasm": "application/wasm",
-  ".css": "text/css; charset=utf-8",
-  ".svg": "image/svg+xml",
-  ".png": "image/png",
-  ".json": "application/json",
-};
-
-/** A page of the lab's origin without the lab, to edit its storage while no lab runs. */
-const BLANK = "/__blank";
-
-/** A static file server for `root` on 127.0.0.1, on a port the OS picks. */
-function serve(root) {
-  const server = createServer((request, response) => {
-    const path = decodeURIComponent(new URL(request.url, "http://x").pathname);
-    if (path === BLANK) {
-      response.writeHead(200, { "content-type": MIME[".html"] }).end('<!DOCTYPE html><title>blank</title><link rel="icon" href="data:,">');
-      return;
-    }
-    const file = normalize(join(root, path.endsWith("/") ? path + "index.html" : path));
-    if (!file.startsWith(root + sep)) {
-      response.writeHead(403).end();
-      return;
-    }
-    try {
-      const body = readFileSync(file);
-      response.writeHead(200, { "content-type": MIME[extname(file)] ?? "application/octet-stream" });
-      response.end(body);
-    } catch {
-      response.writeHead(404).end("not found");
-    }
-  });
-  return new Promise((done) => server.listen(0, "127.0.0.1", () => done(server)));
-}
 
 /** Decodes an 8-bit, non-interlaced RGB or RGBA PNG (what Chromium writes). */
 function decodePng(png) {
@@ -153,31 +105,8 @@ async function main() {
   mkdirSync(OUT, { recursive: true });
   const server = await serve(DIST);
   const base = `http://127.0.0.1:${server.address().port}/`;
-  const profile = mkdtempSync(join(tmpdir(), "cafvi-chromium-"));
-  const args = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    ...(process.env.CAFVI_WEBGPU === "1"
-      ? [
-          "--enable-unsafe-webgpu",
-          "--enable-features=Vulkan",
-          "--use-vulkan=swiftshader",
-          "--use-angle=swiftshader",
-        ]
-      : ["--disable-gpu"]),
-  ];
-  const context = await chromium.launchPersistentContext(profile, {
-    executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
-    headless: true,
-    args,
-    viewport: VIEWPORT,
-    deviceScaleFactor: 1,
-  });
+  const args = chromiumArgs();
+  const { context, profile } = await launch(VIEWPORT, args);
   const log = [];
   const errors = [];
   let started = 0;

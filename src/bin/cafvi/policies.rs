@@ -3,21 +3,18 @@
 use crate::figure::{write_heat_map, HeatMap};
 use crate::{print_json, progress, CliError};
 use cafvi_lab::experiment::fig3::{self, Fig3, Fig3Axes, Fig3Params, GridAxis, FIG3_POLICIES};
+use cafvi_lab::experiment::quadratic_problems::{self, MAX_BASELINE_SAMPLES};
 use cafvi_lab::experiment::{fig4, table2};
-use cafvi_lab::policy::{InputBox, Policy, PolicyKind};
-use cafvi_lab::quadratic::{Concavity, Quadratic};
+use cafvi_lab::policy::PolicyKind;
 use clap::{Args, ValueEnum};
 use rand::rngs::StdRng;
 use rand::SeedableRng;
-use serde::Deserialize;
 use serde_json::{json, Value};
 use std::path::PathBuf;
 use std::time::Instant;
 
 /// The largest input file `quadratic` reads.
 const MAX_INPUT_BYTES: u64 = 64 << 20;
-/// The most samples a baseline may take per decision in `quadratic` and `fig4`.
-const MAX_BASELINE_SAMPLES: u64 = 1_000_000;
 
 #[derive(Args)]
 pub struct QuadraticArgs {
@@ -27,23 +24,6 @@ pub struct QuadraticArgs {
     /// Seed for HOO's sampling.
     #[arg(long, default_value_t = 0)]
     seed: u64,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct ProblemsFile {
-    problems: Vec<ProblemJson>,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct ProblemJson {
-    hessian: Vec<Vec<f64>>,
-    gradient: Vec<f64>,
-    #[serde(default)]
-    constant: f64,
-    lower: Vec<f64>,
-    upper: Vec<f64>,
 }
 
 /// `cafvi quadratic`: every policy's pick, Q there and its gain ratio.
@@ -59,71 +39,15 @@ pub fn quadratic(args: QuadraticArgs) -> Result<(), CliError> {
     }
     let text = std::fs::read_to_string(&args.input)
         .map_err(|e| CliError::Input(format!("{name}: {e}")))?;
-    let file: ProblemsFile =
-        serde_json::from_str(&text).map_err(|e| CliError::Input(format!("{name}: {e}")))?;
+    let problems =
+        quadratic_problems::parse(&text).map_err(|e| CliError::Input(format!("{name}: {e}")))?;
     let mut rng = StdRng::seed_from_u64(args.seed);
-    let mut results = Vec::with_capacity(file.problems.len());
-    for (k, p) in file.problems.iter().enumerate() {
-        let at = |e: cafvi_lab::policy::PolicyError| CliError::Input(format!("problem {k}: {e}"));
-        let q = Quadratic::new(&p.hessian, &p.gradient, p.constant).map_err(at)?;
-        let bounds = InputBox::new(p.lower.clone(), p.upper.clone()).map_err(at)?;
-        if bounds.dim() != q.dim() {
-            return Err(CliError::Input(format!(
-                "problem {k}: the box has {} dimensions, the quadratic {}",
-                bounds.dim(),
-                q.dim()
-            )));
-        }
-        results.push(quadratic_result(&q, &bounds, &mut rng));
-    }
+    let results: Vec<Value> = problems
+        .iter()
+        .map(|p| quadratic_problems::evaluate(p, &mut rng))
+        .collect();
     eprintln!("cafvi quadratic: {} problem(s) from {name}", results.len());
     print_json(&json!({ "results": results }))
-}
-
-fn quadratic_result(q: &Quadratic, bounds: &InputBox, rng: &mut StdRng) -> Value {
-    let concavity = q.concavity();
-    let q0 = q.value(&vec![0.0; q.dim()]);
-    let optimum = q.box_maximum(bounds).map(|u| (q.value(&u), u));
-    let mut policies = serde_json::Map::new();
-    let mut skipped = Vec::new();
-    let order = [
-        PolicyKind::Manhattan,
-        PolicyKind::ConvexSum,
-        PolicyKind::AxialSum,
-        PolicyKind::Hoot,
-        PolicyKind::Discrete,
-        PolicyKind::Hoo,
-    ];
-    for kind in order {
-        let policy = Policy::new(kind);
-        match policy.params.samples_per_decision(kind, q.dim()) {
-            Some(n) if n <= MAX_BASELINE_SAMPLES => {}
-            _ => {
-                skipped.push(format!(
-                    "{}: more than {MAX_BASELINE_SAMPLES} samples at d_u = {}",
-                    kind.key(),
-                    q.dim()
-                ));
-                continue;
-            }
-        }
-        let d = policy.decide(&mut |u| q.value(u), bounds, rng);
-        let gain_ratio = optimum.as_ref().and_then(|(q_star, _)| {
-            let best = q_star - q0;
-            (best > 1e-12 * q0.abs().max(1.0)).then(|| (d.q - q0) / best)
-        });
-        policies.insert(
-            kind.key().into(),
-            json!({ "u": d.u, "q": d.q, "gain_ratio": gain_ratio, "samples": d.samples }),
-        );
-    }
-    json!({
-        "concave": concavity == Concavity::Strict,
-        "concavity": concavity,
-        "optimum": optimum.map(|(value, u)| json!({ "u": u, "q": value })),
-        "policies": policies,
-        "skipped": skipped,
-    })
 }
 
 /// The quadratic family and grid of Fig. 3 and Table 2.

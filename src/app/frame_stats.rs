@@ -1,0 +1,98 @@
+//! The frame budget (issue 7): how long the lab's own work takes per frame
+//! (the panels' logic and their UI code, not egui's tessellation or the GPU),
+//! over the last [`WINDOW`] frames, as p50 and p99. The shell logs a summary
+//! every [`REPORT_EVERY`] frames (`frame logic: p50 ... ms, p99 ... ms`),
+//! which the browser test reads from the console.
+
+use std::collections::VecDeque;
+use web_time::Duration;
+
+/// What a panel's long work (learning, planning, a figure's grid) may take
+/// per frame: under the goal of a p99 of 4 ms for all of a frame's logic, so
+/// the browser stays smooth. A part of the work always runs.
+pub const WORK_BUDGET: Duration = Duration::from_millis(3);
+
+/// Frames kept for the percentiles.
+pub const WINDOW: usize = 600;
+
+/// Frames between two logged summaries.
+pub const REPORT_EVERY: u64 = 600;
+
+/// The prefix of the logged summary (the browser test parses the line).
+pub const REPORT_PREFIX: &str = "frame logic:";
+
+/// Per-frame work times of the last [`WINDOW`] frames.
+#[derive(Debug, Default)]
+pub struct FrameStats {
+    recent_s: VecDeque<f64>,
+    frames: u64,
+}
+
+impl FrameStats {
+    /// Records one frame's work, in s; returns the summary line to log when
+    /// one is due.
+    pub fn record(&mut self, work_s: f64) -> Option<String> {
+        if self.recent_s.len() == WINDOW {
+            self.recent_s.pop_front();
+        }
+        self.recent_s.push_back(work_s);
+        self.frames += 1;
+        (self.frames % REPORT_EVERY == 0).then(|| self.summary())
+    }
+
+    /// The `q`-quantile (0..=1, nearest rank) of the recent frames, in s.
+    pub fn quantile_s(&self, q: f64) -> f64 {
+        if self.recent_s.is_empty() {
+            return 0.0;
+        }
+        let mut sorted: Vec<f64> = self.recent_s.iter().copied().collect();
+        sorted.sort_by(f64::total_cmp);
+        let rank = (q.clamp(0.0, 1.0) * sorted.len() as f64).ceil() as usize;
+        sorted[rank.saturating_sub(1).min(sorted.len() - 1)]
+    }
+
+    /// `"frame logic: p50 0.41 ms, p99 2.80 ms over the last 600 frames"`.
+    pub fn summary(&self) -> String {
+        format!(
+            "{REPORT_PREFIX} p50 {:.2} ms, p99 {:.2} ms over the last {} frames",
+            1e3 * self.quantile_s(0.5),
+            1e3 * self.quantile_s(0.99),
+            self.recent_s.len()
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quantiles_are_nearest_ranks_of_the_window() {
+        let mut stats = FrameStats::default();
+        assert_eq!(stats.quantile_s(0.5), 0.0);
+        // 1, 2, ..., 100 ms.
+        for k in 1..=100 {
+            assert!(stats.record(k as f64 * 1e-3).is_none());
+        }
+        assert!((stats.quantile_s(0.5) - 0.050).abs() < 1e-12);
+        assert!((stats.quantile_s(0.99) - 0.099).abs() < 1e-12);
+        assert!((stats.quantile_s(1.0) - 0.100).abs() < 1e-12);
+        // The window forgets the oldest frames.
+        for _ in 0..WINDOW {
+            stats.record(5e-3);
+        }
+        assert!((stats.quantile_s(0.99) - 5e-3).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_summary_is_due_every_report_period() {
+        let mut stats = FrameStats::default();
+        let due = (1..=2 * REPORT_EVERY)
+            .filter(|_| stats.record(1e-3).is_some())
+            .count();
+        assert_eq!(due, 2);
+        assert!(stats
+            .summary()
+            .starts_with("frame logic: p50 1.00 ms, p99 1.00 ms"));
+    }
+}
