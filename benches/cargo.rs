@@ -1,12 +1,14 @@
-//! Cargo delivery benchmarks (issue 4): one decision per policy on the
-//! cargo model, a full learning run, and one Table 3 trial per axial
-//! policy. Discrete and HOOT are the baselines, measured in the same run.
+//! Cargo delivery benchmarks (issue 4): one model step (the cost of one
+//! sample of Q), one decision per policy on the cargo model, a full
+//! learning run, and one Table 3 trial per axial policy. Discrete and HOOT
+//! are the baselines, measured in the same run.
 //!
 //! `cargo bench --no-default-features --bench cargo`
 
 use cafvi_lab::experiment::cargo::{self, CargoExperimentParams};
 use cafvi_lab::policy::PolicyKind;
-use cafvi_lab::task::decide;
+use cafvi_lab::system::ControlAffine;
+use cafvi_lab::task::{decide, Task};
 use criterion::{criterion_group, criterion_main, Criterion};
 use rand::rngs::StdRng;
 use rand::SeedableRng;
@@ -29,6 +31,24 @@ fn decision(c: &mut Criterion) {
         });
     }
     group.finish();
+}
+
+/// One sample of Q: a model step from a prepared state and `theta^T F` of
+/// the next state. A decision's physical limit is its samples times this.
+fn model_step(c: &mut Criterion) {
+    let p = CargoExperimentParams::default();
+    let task = p.task().unwrap();
+    let x = [-1.2, 0.8, 0.9, 0.4, -0.3, 0.1, 0.05, -0.08, 0.3, -0.2];
+    let prepared = task.system().prepare(&x);
+    let mut x_next = [0.0; 10];
+    let u = [0.5, -0.25, 1.0];
+    c.bench_function("cargo_model_step/step_and_value", |b| {
+        b.iter(|| {
+            task.system()
+                .step_prepared(&prepared, black_box(&u), &mut x_next);
+            task.basis().value(&THETA, &x_next)
+        })
+    });
 }
 
 fn learning(c: &mut Criterion) {
@@ -64,5 +84,5 @@ fn table3_trial(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, decision, learning, table3_trial);
+criterion_group!(benches, model_step, decision, learning, table3_trial);
 criterion_main!(benches);

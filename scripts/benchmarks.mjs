@@ -1,0 +1,239 @@
+// Writes BENCHMARKS.md from what scripts/benchmarks.sh measured: criterion's
+// estimates (target/criterion), the native and browser core timings
+// (target/bench/{native,wasm}.json), Table 3's wall time and the machine's
+// facts (target/bench/run.json). Every number in the file comes from those
+// files; the goals are the issues' (4, 5, 7) and are judged here.
+//
+//   node scripts/benchmarks.mjs        (run by scripts/benchmarks.sh)
+
+import { existsSync, readdirSync, readFileSync, statSync, writeFileSync } from "node:fs";
+import { join, resolve } from "node:path";
+import { fileURLToPath } from "node:url";
+
+const REPO = resolve(fileURLToPath(new URL("..", import.meta.url)));
+const CRITERION = join(REPO, "target", "criterion");
+const BENCH = join(REPO, "target", "bench");
+
+/** Every criterion benchmark's median: full id -> { ns, low, high }. */
+function criterionMedians() {
+  const out = new Map();
+  const walk = (dir) => {
+    for (const name of readdirSync(dir)) {
+      const path = join(dir, name);
+      if (!statSync(path).isDirectory()) continue;
+      const estimates = join(path, "new", "estimates.json");
+      const meta = join(path, "new", "benchmark.json");
+      if (existsSync(estimates) && existsSync(meta)) {
+        const m = JSON.parse(readFileSync(estimates, "utf8")).median;
+        const id = JSON.parse(readFileSync(meta, "utf8")).full_id;
+        out.set(id, {
+          ns: m.point_estimate,
+          low: m.confidence_interval.lower_bound,
+          high: m.confidence_interval.upper_bound,
+        });
+      }
+      walk(path);
+    }
+  };
+  if (existsSync(CRITERION)) walk(CRITERION);
+  return out;
+}
+
+const readJson = (name) => {
+  const path = join(BENCH, name);
+  return existsSync(path) ? JSON.parse(readFileSync(path, "utf8")) : null;
+};
+
+/** A time in ns for a person: 3 significant digits and a unit. */
+function time(ns) {
+  if (ns === undefined || ns === null || !Number.isFinite(ns)) return "n/a";
+  const units = [
+    [1e9, "s"],
+    [1e6, "ms"],
+    [1e3, "us"],
+    [1, "ns"],
+  ];
+  const [scale, unit] = units.find(([s]) => ns >= s) ?? [1, "ns"];
+  return `${(ns / scale).toPrecision(3)} ${unit}`;
+}
+
+const ratio = (a, b) => (a && b ? `${(a / b).toPrecision(3)}x` : "n/a");
+const verdict = (ok) => (ok ? "met" : "not met");
+
+const POLICIES = [
+  ["convex_sum", "Convex Sum", (d) => 2 * d + 2],
+  ["manhattan", "Manhattan", (d) => 3 * d + 1],
+  ["axial_sum", "Axial Sum", (d) => 2 * d + 3],
+  ["discrete", "Discrete", (d) => 13 ** d],
+  ["hoot", "HOOT", (d) => 3 * 11 ** d],
+  ["hoo", "HOO", (d) => 3 * 11 ** d],
+];
+
+function main() {
+  const c = criterionMedians();
+  const get = (id) => c.get(id)?.ns;
+  const run = readJson("run.json") ?? {};
+  const native = readJson("native.json");
+  const wasm = readJson("wasm.json");
+  const lines = [];
+  const p = (s = "") => lines.push(s);
+  const table = (header, rows) => {
+    p(`| ${header.join(" | ")} |`);
+    p(`|${header.map(() => "---").join("|")}|`);
+    for (const r of rows) p(`| ${r.join(" | ")} |`);
+    p();
+  };
+
+  p("# Benchmarks");
+  p();
+  p("Written by `scripts/benchmarks.sh` (which runs every command below, then");
+  p("`node scripts/benchmarks.mjs`); do not edit by hand. Medians from criterion");
+  p("0.8 (release, one thread) unless said; the baselines ran in the same run as");
+  p("the policies they are held against, so the ratios hold better than the");
+  p("absolute times on a shared machine.");
+  p();
+  p(`Machine: ${run.cpus ?? "?"} CPUs (${run.cpu_model ?? "?"}), ${run.rustc ?? "rustc ?"}; ` +
+    `load average ${run.load_before ?? "?"} before and ${run.load_after ?? "?"} after; ${run.date ?? ""}.`);
+  p();
+
+  // Policies on a known quadratic.
+  p("## One decision on a d_u = 3 concave quadratic");
+  p();
+  p("`cargo bench --no-default-features --bench policies` (`decision_d3`: a random");
+  p("concave quadratic, box [-3, 3]^3).");
+  p();
+  const convex3 = get("decision_d3/convex_sum");
+  table(
+    ["policy", "median", "95% interval", "samples of Q", "vs Convex Sum"],
+    POLICIES.map(([key, label, n]) => {
+      const e = c.get(`decision_d3/${key}`);
+      return [label, time(e?.ns), e ? `${time(e.low)} - ${time(e.high)}` : "n/a", n(3), ratio(e?.ns, convex3)];
+    }),
+  );
+  const dRatio = get("decision_d3/discrete") / convex3;
+  const hRatio = get("decision_d3/hoot") / convex3;
+  p(`Goals (issue 3): Discrete / Convex Sum >= 100x: ${ratio(get("decision_d3/discrete"), convex3)}, ${verdict(dRatio >= 100)};`);
+  p(`HOOT / Convex Sum >= 20x: ${ratio(get("decision_d3/hoot"), convex3)}, ${verdict(hRatio >= 20)}.`);
+  p();
+  const grid = get("fig3_grid/201x181_three_policies");
+  p(`The Fig. 3 grid (201 x 181 cells, the exact optimum and three policies per elliptic cell): ${time(grid)}; goal <= 5 ms: ${verdict(grid <= 5e6)}.`);
+  p();
+
+  p("### The axial policies against d_u");
+  p();
+  p("`axial_decision_by_d_u`: per decision, and per sample and input dimension (each");
+  p("sample of this black-box Q reads a d_u-vector, so flat means linear in the samples).");
+  p();
+  const dims = [1, 8, 64, 512];
+  table(
+    ["d_u", ...POLICIES.slice(0, 3).map(([, l]) => l), "Convex Sum ns / (sample x d_u)"],
+    dims.map((d) => {
+      const cells = POLICIES.slice(0, 3).map(([k]) => time(get(`axial_decision_by_d_u/${k}/${d}`)));
+      const cs = get(`axial_decision_by_d_u/convex_sum/${d}`);
+      return [d, ...cells, cs ? (cs / ((2 * d + 2) * d)).toFixed(2) : "n/a"];
+    }),
+  );
+
+  // Cargo.
+  p("## Cargo delivery");
+  p();
+  p("`cargo bench --no-default-features --bench cargo`.");
+  p();
+  const step = get("cargo_model_step/step_and_value");
+  p(`One sample of Q (a model step from a prepared state and theta^T F of the next state): ${time(step)}.`);
+  p("The physical limit of a decision is its samples times that; the rest is the policy's own work.");
+  p();
+  const convexCargo = get("cargo_decision/convex_sum");
+  table(
+    ["policy", "median", "samples", "limit (samples x step)", "median / limit", "vs Convex Sum"],
+    POLICIES.slice(0, 5).map(([key, label, n]) => {
+      const ns = get(`cargo_decision/${key}`);
+      const limit = n(3) * step;
+      return [label, time(ns), n(3), time(limit), ratio(ns, limit), ratio(ns, convexCargo)];
+    }),
+  );
+  p(`Goal (issue 4): Convex Sum <= 0.5 us: ${verdict(convexCargo <= 500)}. The paper's planning-time ratios are`);
+  p("5.8x (Discrete) and 3.4x (HOOT) against Convex Sum: its Matlab timings carry a large fixed");
+  p("cost per decision, ours are the model samples.");
+  p();
+  const learnRun = get("cargo_learning_run/convex_sum_resampled_300");
+  const learnLimit = 300 * 1000 * (8 + 1) * step;
+  table(
+    ["learning run (Convex Sum, n_s = 1000)", "median", "limit (samples x step)", "median / limit"],
+    [
+      ["300 iterations, a fresh state set each (default)", time(learnRun), time(learnLimit), ratio(learnRun, learnLimit)],
+      ["one fixed state set (to the eps rule)", time(get("cargo_learning_run/convex_sum_fixed_set")), "", ""],
+    ],
+  );
+  p(`Goal (issue 4): a learning run <= 100 ms on one core: ${verdict(learnRun <= 100e6)}.`);
+  p();
+  table(
+    ["one Table 3 trial (learn + plan from 3 m)", "median"],
+    POLICIES.slice(0, 3).map(([k, l]) => [l, time(get(`cargo_table3_trial/${k}`))]),
+  );
+  if (run.table3_axial_s !== undefined) {
+    p(`Table 3 for the three axial policies, 100 trials (\`${run.table3_axial_command}\`): ` +
+      `${run.table3_axial_s.toFixed(1)} s wall on ${run.cpus} cores; goal <= 10 s: ${verdict(run.table3_axial_s <= 10)}.`);
+    p();
+  }
+  if (run.table3_baselines_s !== undefined) {
+    const per = run.table3_baselines_s / run.table3_baselines_trials;
+    p(`With Discrete and HOOT (\`${run.table3_baselines_command}\`): ${run.table3_baselines_s.toFixed(1)} s wall for ` +
+      `${run.table3_baselines_trials} trials, so about ${(per * 100 / 60).toFixed(0)} min for 100 (extrapolated); goal <= 5 min: ${verdict(per * 100 <= 300)}.`);
+    p();
+  }
+
+  // Rendezvous.
+  const rdv = [...c.keys()].filter((k) => k.startsWith("rendezvous_decision/"));
+  if (rdv.length > 0) {
+    p("## Rendezvous: one decision against d_u = 3 N + 2 M");
+    p();
+    p("`cargo bench --no-default-features --bench rendezvous` (from the start state; Discrete and");
+    p("HOOT only where their grids stay within a million samples).");
+    p();
+    const sizes = [...new Set(rdv.map((k) => Number(k.split("/")[2])))].sort((a, b) => a - b);
+    const present = POLICIES.filter(([k]) => rdv.some((id) => id.startsWith(`rendezvous_decision/${k}/`)));
+    table(
+      ["d_u", ...present.map(([, l]) => l), "Convex Sum ns / sample"],
+      sizes.map((d) => {
+        const cs = get(`rendezvous_decision/convex_sum/${d}`);
+        return [d, ...present.map(([k]) => time(get(`rendezvous_decision/${k}/${d}`))), cs ? (cs / (2 * d + 2)).toFixed(1) : "n/a"];
+      }),
+    );
+    p("Each sample steps every vehicle and robot (10 N + 6 M states), so the cost of one sample");
+    p("grows with the family's size as well as the number of samples.");
+    p();
+  }
+
+  // wasm against native.
+  if (native && wasm) {
+    p("## The browser against native");
+    p();
+    p("The same cases (`experiment::timing`: batches of >= 20 ms, median of 11) natively");
+    p("(`cargo bench --no-default-features --bench wasm_native`) and in headless Chromium");
+    p("on the release web build (`node tests/browser/bench.mjs dist`, the page `#bench`),");
+    p("one after the other on this machine. Goal (issue 7): wasm / native <= 1.5x.");
+    p();
+    const byName = new Map(native.timings.map((t) => [t.name, t.median_ns]));
+    table(
+      ["case", "native", "wasm", "wasm / native", "goal"],
+      wasm.timings.map((t) => {
+        const n = byName.get(t.name);
+        return [t.name, time(n), time(t.median_ns), ratio(t.median_ns, n), n ? verdict(t.median_ns / n <= 1.5) : "n/a"];
+      }),
+    );
+  }
+
+  if (run.frame_logic) {
+    p("## The frame budget");
+    p();
+    p(`The lab's own work per frame in headless Chromium (\`node tests/browser/run.mjs dist\`, ${run.frame_logic.what}):`);
+    p(`${run.frame_logic.line}. Goal (issue 7): p99 <= 4 ms.`);
+    p();
+  }
+
+  writeFileSync(join(REPO, "BENCHMARKS.md"), lines.join("\n"));
+  console.log(`benchmarks: wrote BENCHMARKS.md (${c.size} criterion medians)`);
+}
+
+main();
