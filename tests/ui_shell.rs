@@ -83,7 +83,11 @@ fn the_lab_starts_on_the_paper_panel() {
     assert!(harness.state().notes().is_empty());
     harness.get_by_label_contains("Continuous Action Reinforcement Learning");
     harness.get_by_role_and_label(Role::Label, "The paper in code");
-    harness.get_by_label("planned, not built yet");
+    // Every row of the map is built now (the rendezvous was the last).
+    assert_eq!(
+        harness.query_all_by_label("planned, not built yet").count(),
+        0
+    );
     // The map links each row to its panel where the lab has it, and says
     // "(coming)" where it has not.
     let registered: Vec<&str> = harness
@@ -92,7 +96,13 @@ fn the_lab_starts_on_the_paper_panel() {
         .iter()
         .map(|p| p.name)
         .collect();
-    for name in ["Policies", "Scaling", "Learner", "Cargo delivery"] {
+    for name in [
+        "Policies",
+        "Scaling",
+        "Learner",
+        "Cargo delivery",
+        "Rendezvous",
+    ] {
         let links = harness
             .query_all_by_role_and_label(Role::Link, name)
             .count();

@@ -157,10 +157,11 @@ pub const PAPER_MAP: &[MapRow] = &[
     },
     MapRow {
         paper: "Fig. 8-9",
-        what: "rendezvous of a quadrotor and a ground robot",
+        what: "rendezvous of a quadrotor and a ground robot, and of N vehicles and M robots \
+               (`cafvi rendezvous`)",
         kind: Kind::Result,
-        code: Code::Planned,
-        panel: None,
+        code: module("src/experiment/rendezvous.rs"),
+        panel: Some("Rendezvous"),
     },
 ];
 

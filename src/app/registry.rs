@@ -5,6 +5,7 @@ use super::learned_theta::SharedTheta;
 use super::learner::LearnerPanel;
 use super::paper::PaperPanel;
 use super::policies::PoliciesPanel;
+use super::rendezvous_panel::RendezvousPanel;
 use super::scaling::ScalingPanel;
 use super::Panel;
 
@@ -19,5 +20,6 @@ pub fn panels() -> Vec<Box<dyn Panel>> {
         Box::new(ScalingPanel::default()),
         Box::new(LearnerPanel::new(learned.clone())),
         Box::new(CargoPanel::new(learned)),
+        Box::new(RendezvousPanel::default()),
     ]
 }

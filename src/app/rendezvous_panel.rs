@@ -1,0 +1,365 @@
+//! The Rendezvous panel (Sec. 4.3, Figs. 8-9): N aerial vehicles with loads
+//! and M ground robots. Convex Sum learns theta live (Algorithm 1 within a
+//! frame budget, [`TimedLearner`]); then Convex Sum, and Discrete and HOOT
+//! where their grids stay within the experiment's sample limit, plan with
+//! that theta ([`crate::experiment::rendezvous`]); the plans play in a top
+//! view and a 3-D view ([`super::rendezvous_scene`]) with trails, the
+//! meeting point and swing indicators, beside Fig. 9c's accumulated reward.
+//! Changing N, M or the robots' acceleration limit re-learns.
+
+use super::fields::{refusal_ui, u64_field_ui};
+use super::palette::policy_color;
+use super::rendezvous_scene::{rendezvous_scene_ui, top_view_ui};
+use super::scene3d::OrbitCamera;
+use super::timed_learner::TimedLearner;
+use super::{Nav, Panel};
+use crate::experiment::rendezvous::{fraction_along, RendezvousExperimentParams};
+use crate::learn::Learner;
+use crate::policy::PolicyKind;
+use crate::task::rendezvous::{accumulated_reward, RendezvousMetrics, RendezvousTask};
+use crate::task::rollout::Rollout;
+use egui_plot::{Legend, Line, Plot, PlotPoints};
+use web_time::{Duration, Instant};
+
+/// Work per frame.
+const FRAME_BUDGET: Duration = Duration::from_millis(8);
+
+/// One policy's plan, stepped over frames.
+pub struct Plan {
+    /// The policy.
+    pub kind: PolicyKind,
+    /// The rollout (its trajectory so far).
+    pub rollout: Rollout<RendezvousTask>,
+    /// Planning time so far, in s.
+    pub compute_s: f64,
+}
+
+/// Where the panel stands.
+enum Stage {
+    /// Learning theta with Convex Sum.
+    Learning(Box<TimedLearner<RendezvousTask>>),
+    /// Planning (or done planning) with the learned theta.
+    Planned,
+    /// The parameters were refused, or learning gave no viable theta.
+    Stopped(String),
+}
+
+/// The Rendezvous panel.
+pub struct RendezvousPanel {
+    vehicles: usize,
+    robots: usize,
+    robot_accel_m_s2: f64,
+    seed: u64,
+    params: RendezvousExperimentParams,
+    task: Option<RendezvousTask>,
+    stage: Stage,
+    theta: Vec<f64>,
+    learning_s: f64,
+    plans: Vec<Plan>,
+    skipped: Vec<String>,
+    playing: bool,
+    t_s: f64,
+    camera: OrbitCamera,
+}
+
+impl Default for RendezvousPanel {
+    fn default() -> Self {
+        let mut panel = Self {
+            vehicles: 1,
+            robots: 1,
+            robot_accel_m_s2: 1.0,
+            seed: 0,
+            params: RendezvousExperimentParams::default(),
+            task: None,
+            stage: Stage::Stopped(String::new()),
+            theta: Vec::new(),
+            learning_s: 0.0,
+            plans: Vec::new(),
+            skipped: Vec::new(),
+            playing: true,
+            t_s: 0.0,
+            camera: OrbitCamera {
+                target_m: [0.0, 0.0, 0.3],
+                distance_m: 8.0,
+                ..OrbitCamera::default()
+            },
+        };
+        panel.restart();
+        panel
+    }
+}
+
+impl RendezvousPanel {
+    /// Learns afresh with the current N, M, limits and seed.
+    fn restart(&mut self) {
+        let mut params = RendezvousExperimentParams::default();
+        params.task.model.vehicles = self.vehicles;
+        params.task.model.robots = self.robots;
+        params.task.model.robot_input_bound_m_s2 = self.robot_accel_m_s2;
+        self.plans.clear();
+        self.skipped.clear();
+        self.theta.clear();
+        self.t_s = 0.0;
+        self.learning_s = 0.0;
+        let started = params.task().and_then(|task| {
+            let learner = Learner::new(
+                task.clone(),
+                params.policy(PolicyKind::ConvexSum),
+                params.learn.clone(),
+                self.seed,
+            )?;
+            Ok((task, learner))
+        });
+        self.params = params;
+        match started {
+            Ok((task, learner)) => {
+                self.task = Some(task);
+                self.stage = Stage::Learning(Box::new(TimedLearner::new(learner)));
+            }
+            Err(e) => {
+                self.task = None;
+                self.stage = Stage::Stopped(e.0);
+            }
+        }
+    }
+
+    /// Starts the plans once theta is learned.
+    fn start_plans(&mut self, theta: Vec<f64>) {
+        let Some(task) = &self.task else { return };
+        self.theta = theta;
+        for kind in [
+            PolicyKind::ConvexSum,
+            PolicyKind::Hoot,
+            PolicyKind::Discrete,
+        ] {
+            if let Some(reason) = self.params.skip_reason(kind) {
+                self.skipped.push(reason);
+                continue;
+            }
+            match Rollout::new(
+                task.clone(),
+                self.params.policy(kind),
+                self.theta.clone(),
+                task.start_state(),
+                self.params.rollout.clone(),
+                self.seed,
+            ) {
+                Ok(rollout) => self.plans.push(Plan {
+                    kind,
+                    rollout,
+                    compute_s: 0.0,
+                }),
+                Err(e) => self.skipped.push(format!("{}: {}", kind.label(), e.0)),
+            }
+        }
+        self.stage = Stage::Planned;
+    }
+
+    /// The plans (for tests).
+    pub fn plans(&self) -> &[Plan] {
+        &self.plans
+    }
+
+    /// The longest trajectory so far, in s.
+    fn duration_s(&self) -> f64 {
+        self.plans
+            .iter()
+            .map(|p| p.rollout.trajectory().duration_s())
+            .fold(0.0, f64::max)
+    }
+
+    fn work(&mut self) -> bool {
+        let start = Instant::now();
+        match &mut self.stage {
+            Stage::Learning(learner) => {
+                learner.work(FRAME_BUDGET, usize::MAX);
+                self.learning_s = learner.compute_s;
+                if learner.learner.is_finished() {
+                    let outcome = learner.learner.outcome();
+                    if outcome.viable {
+                        self.start_plans(outcome.theta);
+                    } else {
+                        self.stage = Stage::Stopped(format!(
+                            "Convex Sum learned a theta that is not viable ({:?}); not planned with",
+                            outcome.theta
+                        ));
+                    }
+                }
+                true
+            }
+            Stage::Planned => {
+                let mut busy = false;
+                // Convex Sum first: it shows while the baselines still plan.
+                for plan in &mut self.plans {
+                    while !plan.rollout.is_finished() && start.elapsed() < FRAME_BUDGET {
+                        let t0 = Instant::now();
+                        plan.rollout.step();
+                        plan.compute_s += t0.elapsed().as_secs_f64();
+                    }
+                    busy |= !plan.rollout.is_finished();
+                }
+                busy
+            }
+            Stage::Stopped(_) => false,
+        }
+    }
+
+    fn status_ui(&self, ui: &mut egui::Ui) {
+        match &self.stage {
+            Stage::Learning(l) => {
+                ui.label(format!(
+                    "Learning with Convex Sum: iteration {} / {}",
+                    l.learner.iteration(),
+                    self.params.learn.max_iterations
+                ));
+            }
+            Stage::Planned => {
+                ui.label(format!(
+                    "Learned in {:.2} s: theta = [{}] (viable)",
+                    self.learning_s,
+                    self.theta
+                        .iter()
+                        .map(|t| format!("{t:.3}"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ));
+            }
+            Stage::Stopped(reason) if !reason.is_empty() => refusal_ui(ui, reason),
+            Stage::Stopped(_) => {}
+        }
+    }
+
+    fn results_ui(&self, ui: &mut egui::Ui) {
+        let Some(task) = &self.task else { return };
+        let starts = &self.params.task.starts;
+        for plan in &self.plans {
+            let m = RendezvousMetrics::of(task, plan.rollout.trajectory());
+            let state = if !plan.rollout.is_finished() {
+                format!("planning, {:.2} s so far", m.t_s)
+            } else if m.completed {
+                let f = fraction_along(starts.vehicle_m, starts.robot_m, m.meeting_point_m);
+                format!(
+                    "met after {:.2} s at ({:.2}, {:.2}, {:.2}) m, {:.2} of the way to the robots",
+                    m.t_s, m.meeting_point_m[0], m.meeting_point_m[1], m.meeting_point_m[2], f
+                )
+            } else {
+                format!("did not meet in {:.2} s", m.t_s)
+            };
+            ui.colored_label(
+                policy_color(plan.kind),
+                format!(
+                    "{}: {state}; computed in {:.3} s; max swing {:.1} deg",
+                    plan.kind.label(),
+                    plan.compute_s,
+                    m.max_eta_rad.to_degrees()
+                ),
+            );
+        }
+        for reason in &self.skipped {
+            ui.label(format!("Skipped: {reason}"));
+        }
+    }
+
+    fn reward_plot_ui(&self, ui: &mut egui::Ui) {
+        let Some(task) = &self.task else { return };
+        Plot::new("rendezvous_reward")
+            .height(180.0)
+            .legend(Legend::default())
+            .x_axis_label("t (s)")
+            .y_axis_label("accumulated |reward| (Fig. 9c)")
+            .show(ui, |plot| {
+                for plan in &self.plans {
+                    let trajectory = plan.rollout.trajectory();
+                    let acc = accumulated_reward(task, trajectory);
+                    let points: PlotPoints = trajectory
+                        .rows
+                        .iter()
+                        .zip(&acc)
+                        .map(|(r, a)| [r.t_s, *a])
+                        .collect();
+                    plot.line(Line::new(plan.kind.label(), points).color(policy_color(plan.kind)));
+                }
+            });
+    }
+}
+
+impl Panel for RendezvousPanel {
+    fn name(&self) -> &'static str {
+        "Rendezvous"
+    }
+
+    fn id(&self) -> &'static str {
+        "rendezvous"
+    }
+
+    fn logic(&mut self, ctx: &egui::Context) {
+        let busy = self.work();
+        let duration = self.duration_s();
+        if self.playing && duration > 0.0 {
+            let dt = f64::from(ctx.input(|i| i.stable_dt)).min(0.1);
+            self.t_s = (self.t_s + dt).min(duration);
+        }
+        if busy || (self.playing && self.t_s < duration) {
+            ctx.request_repaint_after(std::time::Duration::from_millis(1));
+        }
+    }
+
+    fn controls_ui(&mut self, ui: &mut egui::Ui) {
+        ui.heading("Rendezvous (Sec. 4.3)");
+        let mut changed = false;
+        changed |= ui
+            .add(egui::Slider::new(&mut self.vehicles, 0..=12).text("aerial vehicles N"))
+            .changed();
+        changed |= ui
+            .add(egui::Slider::new(&mut self.robots, 0..=8).text("ground robots M"))
+            .changed();
+        changed |= ui
+            .add(
+                egui::Slider::new(&mut self.robot_accel_m_s2, 0.0..=4.0)
+                    .text("robot accel limit (m/s^2)"),
+            )
+            .changed();
+        changed |= u64_field_ui(ui, "seed", &mut self.seed);
+        let m = &self.params.task.model;
+        ui.label(format!(
+            "d_x = {}, d_u = {} (vehicle limit {} m/s^2)",
+            m.state_dim(),
+            m.input_dim(),
+            m.vehicle.input_bound_m_s2
+        ));
+        if changed {
+            self.restart();
+        }
+        ui.horizontal(|ui| {
+            if ui.button("Re-learn").clicked() {
+                self.restart();
+            }
+            let label = if self.playing { "Pause" } else { "Play" };
+            if ui.button(label).clicked() {
+                if !self.playing && self.t_s >= self.duration_s() {
+                    self.t_s = 0.0;
+                }
+                self.playing = !self.playing;
+            }
+        });
+        let duration = self.duration_s();
+        ui.label(format!("t = {:.2} s of {duration:.2} s", self.t_s));
+        ui.add(egui::Slider::new(&mut self.t_s, 0.0..=duration.max(0.01)).text("t (s)"));
+        self.status_ui(ui);
+    }
+
+    fn content_ui(&mut self, ui: &mut egui::Ui, _nav: &mut Nav<'_>) {
+        self.results_ui(ui);
+        let Some(task) = self.task.clone() else {
+            return;
+        };
+        let plans = &self.plans;
+        ui.columns(2, |cols| {
+            cols[0].label("Top view (x, y): vehicles solid, robots dashed");
+            top_view_ui(&mut cols[0], &task, plans, self.t_s);
+            cols[1].label("3-D view (drag to orbit, scroll to zoom)");
+            rendezvous_scene_ui(&mut cols[1], &task, plans, self.t_s, &mut self.camera);
+        });
+        self.reward_plot_ui(ui);
+    }
+}

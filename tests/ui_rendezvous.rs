@@ -1,0 +1,128 @@
+//! The Rendezvous panel driven through egui_kittest: Convex Sum learns and
+//! plans live, playback advances, changing N re-learns, and N = 0 is
+//! refused with the core's reason.
+//!
+//! Run with `cargo test --features ui-tests --test ui_rendezvous`.
+#![cfg(feature = "gui")]
+
+use cafvi_lab::app::{panels, LabApp, StartUp};
+use egui_kittest::kittest::{NodeT, Queryable};
+use egui_kittest::Harness;
+use std::time::{Duration, Instant};
+
+fn open() -> Harness<'static, LabApp> {
+    let start = StartUp {
+        url_hash: Some("rendezvous".to_owned()),
+        ..StartUp::default()
+    };
+    let mut harness = Harness::builder()
+        .with_size([1400.0, 950.0])
+        .with_pixels_per_point(1.0)
+        .wgpu()
+        .build_eframe(move |_cc| LabApp::from_start(panels(), start));
+    harness.step();
+    harness
+}
+
+fn labels(harness: &Harness<'_, LabApp>) -> Vec<String> {
+    harness
+        .root()
+        .children_recursive()
+        .filter_map(|node| {
+            let node = node.accesskit_node();
+            node.label().or_else(|| node.value()).map(|l| l.to_string())
+        })
+        .collect()
+}
+
+fn has_label_starting(harness: &Harness<'_, LabApp>, prefix: &str) -> bool {
+    labels(harness).iter().any(|l| l.starts_with(prefix))
+}
+
+/// Steps frames until a label starts with `prefix`, or panics after `limit`.
+fn step_until(harness: &mut Harness<'_, LabApp>, prefix: &str, limit: Duration) {
+    let start = Instant::now();
+    while !has_label_starting(harness, prefix) {
+        assert!(
+            start.elapsed() < limit,
+            "no label {prefix:?} after {limit:?}: {:?}",
+            labels(harness)
+        );
+        harness.step();
+    }
+}
+
+fn playback_time(harness: &Harness<'_, LabApp>) -> f64 {
+    let label = labels(harness)
+        .into_iter()
+        .find(|l| l.starts_with("t = "))
+        .expect("a playback time label");
+    label["t = ".len()..]
+        .split(' ')
+        .next()
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("unreadable time {label:?}"))
+}
+
+/// Moves the slider labelled `label` by `steps` arrow presses (negative: left).
+fn nudge_slider(harness: &mut Harness<'_, LabApp>, label: &str, steps: i32) {
+    harness
+        .get_all_by_label(label)
+        .next()
+        .expect("the slider")
+        .focus();
+    harness.step();
+    let key = if steps > 0 {
+        egui::Key::ArrowRight
+    } else {
+        egui::Key::ArrowLeft
+    };
+    for _ in 0..steps.abs() {
+        harness.key_press(key);
+        harness.step();
+    }
+}
+
+#[test]
+fn learns_plans_plays_relearns_and_refuses_zero_vehicles() {
+    let mut harness = open();
+    assert!(has_label_starting(&harness, "Learning with Convex Sum"));
+    step_until(&mut harness, "Learned in", Duration::from_secs(240));
+    step_until(
+        &mut harness,
+        "Convex Sum: met after",
+        Duration::from_secs(120),
+    );
+    // Playback advances while playing.
+    let t0 = playback_time(&harness);
+    for _ in 0..5 {
+        harness.step();
+    }
+    assert!(playback_time(&harness) > t0, "playback did not advance");
+    // RENDEZVOUS_PNG=path: play on to the meeting and save a screenshot.
+    if let Ok(path) = std::env::var("RENDEZVOUS_PNG") {
+        while playback_time(&harness) < 7.9 {
+            harness.step();
+        }
+        let image = harness.render().expect("a rendered frame");
+        image.save(&path).expect("the screenshot is written");
+    }
+    // N = 2 re-learns: d_u = 8, the grids are skipped.
+    nudge_slider(&mut harness, "aerial vehicles N", 1);
+    assert!(
+        has_label_starting(&harness, "d_x = 26, d_u = 8"),
+        "{:?}",
+        labels(&harness)
+    );
+    assert!(has_label_starting(&harness, "Learning with Convex Sum"));
+    // N = 0 is refused with the core's reason, no panic.
+    nudge_slider(&mut harness, "aerial vehicles N", -2);
+    assert!(
+        has_label_starting(
+            &harness,
+            "Refused: a rendezvous needs at least one aerial vehicle"
+        ),
+        "{:?}",
+        labels(&harness)
+    );
+}
