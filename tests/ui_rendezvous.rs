@@ -1,6 +1,6 @@
 //! The Rendezvous panel driven through egui_kittest: Convex Sum learns and
-//! plans live, playback advances, changing N re-learns, and N = 0 is
-//! refused with the core's reason.
+//! plans live, playback advances, HOOT and Discrete plan on request,
+//! changing N re-learns, and N = 0 is refused with the core's reason.
 //!
 //! Run with `cargo test --features ui-tests --test ui_rendezvous`.
 #![cfg(feature = "gui")]
@@ -106,6 +106,34 @@ fn learns_plans_plays_relearns_and_refuses_zero_vehicles() {
         }
         let image = harness.render().expect("a rendered frame");
         image.save(&path).expect("the screenshot is written");
+    }
+    // The baselines plan on request, with Convex Sum's theta.
+    assert!(
+        !has_label_starting(&harness, "HOOT:"),
+        "{:?}",
+        labels(&harness)
+    );
+    harness.get_by_label("Also plan HOOT and Discrete").click();
+    harness.step();
+    harness.step();
+    assert!(
+        has_label_starting(&harness, "HOOT: planning"),
+        "{:?}",
+        labels(&harness)
+    );
+    step_until(
+        &mut harness,
+        "Convex Sum: met after",
+        Duration::from_secs(60),
+    );
+    if let Ok(path) = std::env::var("RENDEZVOUS_PNG") {
+        for _ in 0..40 {
+            harness.step();
+        }
+        let image = harness.render().expect("a rendered frame");
+        image
+            .save(path.replace(".png", "_grids.png"))
+            .expect("the screenshot is written");
     }
     // N = 2 re-learns: d_u = 8, the grids are skipped.
     nudge_slider(&mut harness, "aerial vehicles N", 1);

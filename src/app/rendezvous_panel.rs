@@ -8,6 +8,7 @@
 //! Changing N, M or the robots' acceleration limit re-learns.
 
 use super::fields::{refusal_ui, u64_field_ui};
+use super::frame_stats::WORK_BUDGET;
 use super::palette::policy_color;
 use super::rendezvous_scene::{rendezvous_scene_ui, top_view_ui};
 use super::scene3d::OrbitCamera;
@@ -19,10 +20,7 @@ use crate::policy::PolicyKind;
 use crate::task::rendezvous::{accumulated_reward, RendezvousMetrics, RendezvousTask};
 use crate::task::rollout::Rollout;
 use egui_plot::{Legend, Line, Plot, PlotPoints};
-use web_time::{Duration, Instant};
-
-/// Work per frame.
-const FRAME_BUDGET: Duration = Duration::from_millis(8);
+use web_time::Instant;
 
 /// One policy's plan, stepped over frames.
 pub struct Plan {
@@ -50,6 +48,7 @@ pub struct RendezvousPanel {
     robots: usize,
     robot_accel_m_s2: f64,
     seed: u64,
+    include_grids: bool,
     params: RendezvousExperimentParams,
     task: Option<RendezvousTask>,
     stage: Stage,
@@ -69,6 +68,7 @@ impl Default for RendezvousPanel {
             robots: 1,
             robot_accel_m_s2: 1.0,
             seed: 0,
+            include_grids: false,
             params: RendezvousExperimentParams::default(),
             task: None,
             stage: Stage::Stopped(String::new()),
@@ -127,11 +127,17 @@ impl RendezvousPanel {
     fn start_plans(&mut self, theta: Vec<f64>) {
         let Some(task) = &self.task else { return };
         self.theta = theta;
+        self.plans.clear();
+        self.skipped.clear();
+        self.t_s = 0.0;
         for kind in [
             PolicyKind::ConvexSum,
             PolicyKind::Hoot,
             PolicyKind::Discrete,
         ] {
+            if kind != PolicyKind::ConvexSum && !self.include_grids {
+                continue;
+            }
             if let Some(reason) = self.params.skip_reason(kind) {
                 self.skipped.push(reason);
                 continue;
@@ -172,7 +178,7 @@ impl RendezvousPanel {
         let start = Instant::now();
         match &mut self.stage {
             Stage::Learning(learner) => {
-                learner.work(FRAME_BUDGET, usize::MAX);
+                learner.work(WORK_BUDGET, usize::MAX);
                 self.learning_s = learner.compute_s;
                 if learner.learner.is_finished() {
                     let outcome = learner.learner.outcome();
@@ -191,7 +197,7 @@ impl RendezvousPanel {
                 let mut busy = false;
                 // Convex Sum first: it shows while the baselines still plan.
                 for plan in &mut self.plans {
-                    while !plan.rollout.is_finished() && start.elapsed() < FRAME_BUDGET {
+                    while !plan.rollout.is_finished() && start.elapsed() < WORK_BUDGET {
                         let t0 = Instant::now();
                         plan.rollout.step();
                         plan.compute_s += t0.elapsed().as_secs_f64();
@@ -320,6 +326,16 @@ impl Panel for RendezvousPanel {
             )
             .changed();
         changed |= u64_field_ui(ui, "seed", &mut self.seed);
+        let grids = ui
+            .checkbox(&mut self.include_grids, "Also plan HOOT and Discrete")
+            .on_hover_text(
+                "With Convex Sum's theta. At d_u = 5 one of their decisions takes \
+                 about 0.4 million samples, longer than a frame: the lab slows while they plan.",
+            )
+            .changed();
+        if grids && !changed && matches!(self.stage, Stage::Planned) {
+            self.start_plans(self.theta.clone());
+        }
         let m = &self.params.task.model;
         ui.label(format!(
             "d_x = {}, d_u = {} (vehicle limit {} m/s^2)",
