@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Measures everything BENCHMARKS.md reports and rewrites it (issue 7):
 # criterion benches (policies, cargo, rendezvous), the core timings natively
-# and in headless Chromium, Table 3's wall time, then
+# and in headless Chromium, the browser test's frame budget, Table 3's wall
+# time, then
 # `node scripts/benchmarks.mjs`. Takes about 10-15 minutes on 2 cores; run
 # it on a quiet machine. Options:
 #   --with-baselines   also time Table 3 with Discrete and HOOT (10 trials;
@@ -28,6 +29,7 @@ cargo bench --no-default-features --bench policies --bench cargo --bench rendezv
 cargo bench --no-default-features --bench wasm_native
 trunk build --release
 node tests/browser/bench.mjs dist
+node tests/browser/run.mjs dist
 
 cargo build --release --no-default-features --bin cafvi
 # wall_s CMD...: runs CMD (stdout to /dev/null) and prints its wall time in s.
@@ -51,6 +53,7 @@ cat > target/bench/run.json <<JSON
 {"cpus":$(nproc),"cpu_model":"$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)",
  "rustc":"$(rustc --version)","date":"$(date -u +%Y-%m-%d)",
  "load_before":"$load_before","load_after":"$(load)",
+ "frame_logic":$(cat target/browser/frame_logic.json),
  "table3_axial_s":$axial_s,"table3_axial_command":"$axial_cmd"$extra}
 JSON
 node scripts/benchmarks.mjs

@@ -1,8 +1,9 @@
 //! The frame budget (issue 7): how long the lab's own work takes per frame
 //! (the panels' logic and their UI code, not egui's tessellation or the GPU),
 //! over the last [`WINDOW`] frames, as p50 and p99. The shell logs a summary
-//! every [`REPORT_EVERY`] frames (`frame logic: p50 ... ms, p99 ... ms`),
-//! which the browser test reads from the console.
+//! every [`REPORT_EVERY_S`] seconds while frames are drawn
+//! (`frame logic: p50 ... ms, p99 ... ms`), which the browser test reads from
+//! the console.
 
 use std::collections::VecDeque;
 use web_time::Duration;
@@ -15,8 +16,8 @@ pub const WORK_BUDGET: Duration = Duration::from_millis(3);
 /// Frames kept for the percentiles.
 pub const WINDOW: usize = 600;
 
-/// Frames between two logged summaries.
-pub const REPORT_EVERY: u64 = 600;
+/// Seconds between two logged summaries.
+pub const REPORT_EVERY_S: f64 = 5.0;
 
 /// The prefix of the logged summary (the browser test parses the line).
 pub const REPORT_PREFIX: &str = "frame logic:";
@@ -25,19 +26,23 @@ pub const REPORT_PREFIX: &str = "frame logic:";
 #[derive(Debug, Default)]
 pub struct FrameStats {
     recent_s: VecDeque<f64>,
-    frames: u64,
+    /// When the last summary was due, in s from the caller's origin.
+    last_report_s: f64,
 }
 
 impl FrameStats {
-    /// Records one frame's work, in s; returns the summary line to log when
-    /// one is due.
-    pub fn record(&mut self, work_s: f64) -> Option<String> {
+    /// Records one frame's work, in s, at `now_s` (s from any fixed
+    /// origin); returns the summary line to log when one is due.
+    pub fn record(&mut self, work_s: f64, now_s: f64) -> Option<String> {
         if self.recent_s.len() == WINDOW {
             self.recent_s.pop_front();
         }
         self.recent_s.push_back(work_s);
-        self.frames += 1;
-        (self.frames % REPORT_EVERY == 0).then(|| self.summary())
+        let due = now_s - self.last_report_s >= REPORT_EVERY_S;
+        if due {
+            self.last_report_s = now_s;
+        }
+        due.then(|| self.summary())
     }
 
     /// The `q`-quantile (0..=1, nearest rank) of the recent frames, in s.
@@ -72,14 +77,14 @@ mod tests {
         assert_eq!(stats.quantile_s(0.5), 0.0);
         // 1, 2, ..., 100 ms.
         for k in 1..=100 {
-            assert!(stats.record(k as f64 * 1e-3).is_none());
+            assert!(stats.record(k as f64 * 1e-3, 0.0).is_none());
         }
         assert!((stats.quantile_s(0.5) - 0.050).abs() < 1e-12);
         assert!((stats.quantile_s(0.99) - 0.099).abs() < 1e-12);
         assert!((stats.quantile_s(1.0) - 0.100).abs() < 1e-12);
         // The window forgets the oldest frames.
         for _ in 0..WINDOW {
-            stats.record(5e-3);
+            stats.record(5e-3, 0.0);
         }
         assert!((stats.quantile_s(0.99) - 5e-3).abs() < 1e-12);
     }
@@ -87,8 +92,9 @@ mod tests {
     #[test]
     fn a_summary_is_due_every_report_period() {
         let mut stats = FrameStats::default();
-        let due = (1..=2 * REPORT_EVERY)
-            .filter(|_| stats.record(1e-3).is_some())
+        // 12.5 s of frames at 10 per second: due at 5 s and 10 s.
+        let due = (1..=125)
+            .filter(|&k| stats.record(1e-3, f64::from(k) * 0.1).is_some())
             .count();
         assert_eq!(due, 2);
         assert!(stats

@@ -36,6 +36,8 @@ pub struct LabApp {
     /// The URL hash as last seen or written, on the web.
     #[cfg(target_arch = "wasm32")]
     seen_hash: Option<String>,
+    /// When the lab started, the origin of the frame reports' times.
+    origin: Instant,
     /// When this frame's logic began.
     frame_start: Option<Instant>,
     /// The lab's own work per frame.
@@ -106,6 +108,7 @@ impl LabApp {
             save_now,
             #[cfg(target_arch = "wasm32")]
             seen_hash: None,
+            origin: Instant::now(),
             frame_start: None,
             frame_stats: FrameStats::default(),
         };
@@ -304,7 +307,11 @@ impl eframe::App for LabApp {
             log::info!("cafvi-lab started");
         }
         if let Some(start) = self.frame_start.take() {
-            if let Some(summary) = self.frame_stats.record(start.elapsed().as_secs_f64()) {
+            let now_s = self.origin.elapsed().as_secs_f64();
+            if let Some(summary) = self
+                .frame_stats
+                .record(start.elapsed().as_secs_f64(), now_s)
+            {
                 log::info!("{summary}");
             }
         }

@@ -22,6 +22,12 @@ const VIEWPORT = { width: 1280, height: 800 };
 // The "Light" button of the top bar (the dark/light switch comes first),
 // in CSS pixels at device scale factor 1.
 const LIGHT_BUTTON = { x: 84, y: 14 };
+// The frame budget check: how long to learn and animate, and the generous
+// bound on the worst p99 of the lab's work per frame that fails the test (the
+// goal is 4 ms; software rendering on a loaded 2-core machine is slower).
+const FRAME_SECONDS = Number(process.env.CAFVI_FRAME_SECONDS ?? 60);
+const FRAME_P99_FAIL_MS = 50;
+const FRAME_PREFIX = "frame logic:";
 
 /** Decodes an 8-bit, non-interlaced RGB or RGBA PNG (what Chromium writes). */
 function decodePng(png) {
@@ -201,10 +207,42 @@ async function main() {
     if (version !== 1) fail(`the reset settings are ${stored}, expected version 1`);
     checkNoErrors("with damaged stored settings");
 
+    // 5. The frame budget: the Cargo delivery panel learns three thetas, plans
+    // four policies (Discrete's decisions take thousands of samples) and
+    // animates them at a fifth of real time, for FRAME_SECONDS; the lab logs
+    // its own work per frame (p50, p99 over the last 600 frames) every 5 s.
+    await page.goto(`${base}${BLANK.slice(1)}`);
+    await page.evaluate((state) => localStorage.setItem("cafvi-lab", state), JSON.stringify({
+      version: 1,
+      panel: "cargo",
+      panels: { cargo: { policies: ["discrete", "manhattan", "convex-sum", "axial-sum"], speed: 0.2 } },
+    }));
+    const reportsBefore = log.filter((line) => line.includes(FRAME_PREFIX)).length;
+    await page.goto(`${base}#cargo`);
+    await waitForStart(4);
+    await page.waitForTimeout(FRAME_SECONDS * 1000);
+    await page.screenshot({ path: join(OUT, "05-cargo-after-frame-budget.png") });
+    checkNoErrors("while learning and animating");
+    const reports = log.filter((line) => line.includes(FRAME_PREFIX)).slice(reportsBefore);
+    if (reports.length === 0) fail(`no "${FRAME_PREFIX}" report in ${FRAME_SECONDS} s of learning and animation`);
+    const frame = reports.map((line) => {
+      const m = line.match(/p50 ([0-9.]+) ms, p99 ([0-9.]+) ms/);
+      return m ? { p50: Number(m[1]), p99: Number(m[2]) } : fail(`unreadable report ${line}`);
+    });
+    const worst = frame.reduce((a, b) => (b.p99 > a.p99 ? b : a));
+    const frameLine = `frame logic in ${reports.length} reports (each over the last <= 600 frames): worst p50 ${Math.max(...frame.map((f) => f.p50)).toFixed(2)} ms, worst p99 ${worst.p99.toFixed(2)} ms`;
+    writeFileSync(join(OUT, "frame_logic.json"), JSON.stringify({
+      line: frameLine,
+      what: `the Cargo delivery panel learning and animating four policies for ${FRAME_SECONDS} s`,
+      reports: frame,
+    }));
+    if (worst.p99 > FRAME_P99_FAIL_MS) fail(`${frameLine}: over the ${FRAME_P99_FAIL_MS} ms bound`);
+
     const wasm = statSync(join(DIST, readdirWasm(DIST))).size;
     console.log(`browser: ${args.includes("--disable-gpu") ? "WebGL2 (SwiftShader)" : "WebGPU try (SwiftShader)"}`);
     console.log(`wasm: ${(wasm / 1e6).toFixed(2)} MB`);
     console.log(`time from navigation to first frame: ${firstFrameMs} ms`);
+    console.log(frameLine);
     console.log(`mean luma dark ${darkLuma.toFixed(0)}, light ${lightLuma.toFixed(0)}`);
     console.log(`screenshots: ${OUT}`);
     console.log("browser test: 1 passed, 0 failed");
