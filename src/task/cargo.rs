@@ -138,6 +138,28 @@ pub struct SamplingBox {
     pub swing_rate_rad_s: f64,
 }
 
+impl SamplingBox {
+    /// Every half-width finite in `[0, 1000]`, the swing below pi/2.
+    pub fn validate(&self) -> Result<(), PolicyError> {
+        for (name, v) in [
+            ("sampling position_m", self.position_m),
+            ("sampling velocity_m_s", self.velocity_m_s),
+            ("sampling swing_rad", self.swing_rad),
+            ("sampling swing_rate_rad_s", self.swing_rate_rad_s),
+        ] {
+            if !v.is_finite() || !(0.0..=1e3).contains(&v) {
+                return Err(PolicyError(format!("{name} must be in [0, 1000], got {v}")));
+            }
+        }
+        if self.swing_rad >= std::f64::consts::FRAC_PI_2 {
+            return Err(PolicyError(
+                "sampling swing_rad must be below pi/2 (the model is singular there)".into(),
+            ));
+        }
+        Ok(())
+    }
+}
+
 impl Default for SamplingBox {
     fn default() -> Self {
         Self {
@@ -177,23 +199,7 @@ impl CargoTaskParams {
         ] {
             check_positive(name, v, 1e3)?;
         }
-        let s = &self.sampling;
-        for (name, v) in [
-            ("sampling position_m", s.position_m),
-            ("sampling velocity_m_s", s.velocity_m_s),
-            ("sampling swing_rad", s.swing_rad),
-            ("sampling swing_rate_rad_s", s.swing_rate_rad_s),
-        ] {
-            if !v.is_finite() || !(0.0..=1e3).contains(&v) {
-                return Err(PolicyError(format!("{name} must be in [0, 1000], got {v}")));
-            }
-        }
-        if s.swing_rad >= std::f64::consts::FRAC_PI_2 {
-            return Err(PolicyError(
-                "sampling swing_rad must be below pi/2 (the model is singular there)".into(),
-            ));
-        }
-        Ok(())
+        self.sampling.validate()
     }
 }
 

@@ -15,6 +15,7 @@
 //! Done (the goal set): every pair of agents within `distance_m`, every
 //! speed at most `speed_m_s`, every `|eta_i|` at most `swing_rad`.
 
+use super::cargo::SamplingBox;
 use super::rollout::Trajectory;
 use super::{StateBox, Task};
 use crate::policy::PolicyError;
@@ -146,32 +147,6 @@ impl Default for MeetingSet {
     }
 }
 
-/// Half-widths of the box Algorithm 1 samples states from; robots' `z` and
-/// `v_z` are held at 0 (the hand-over height).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct RendezvousSampling {
-    /// Every position component in `[-a, a]` (robots: x, y only).
-    pub position_m: f64,
-    /// Every velocity component in `[-a, a]` (robots: x, y only).
-    pub velocity_m_s: f64,
-    /// `eta` in `[-a, a]^2`.
-    pub swing_rad: f64,
-    /// `eta_dot` in `[-a, a]^2`.
-    pub swing_rate_rad_s: f64,
-}
-
-impl Default for RendezvousSampling {
-    fn default() -> Self {
-        Self {
-            position_m: 3.0,
-            velocity_m_s: 2.0,
-            swing_rad: 0.3,
-            swing_rate_rad_s: 2.0,
-        }
-    }
-}
-
 /// Where the agents start, at rest with loads hanging (SPEC: `p_Q =
 /// (-2, -2, 1)`, `p_G = (2, 2, 0)`). With several of a kind, they sit on a
 /// horizontal circle of `spread_m` about that kind's start.
@@ -250,8 +225,10 @@ pub struct RendezvousTaskParams {
     pub reward: RendezvousWeights,
     /// The done rule.
     pub goal: MeetingSet,
-    /// The sampling box.
-    pub sampling: RendezvousSampling,
+    /// The sampling box's half-widths (the cargo task's; a robot's x, y and
+    /// velocity take the position and velocity widths, its z and v_z are
+    /// held at its start height and 0).
+    pub sampling: SamplingBox,
     /// The starts.
     pub starts: RendezvousStarts,
 }
@@ -265,22 +242,7 @@ impl RendezvousTaskParams {
         check_positive("goal distance_m", g.distance_m, 1e3)?;
         check_positive("goal speed_m_s", g.speed_m_s, 1e3)?;
         check_positive("goal swing_rad", g.swing_rad, 1e3)?;
-        let s = &self.sampling;
-        for (name, v) in [
-            ("sampling position_m", s.position_m),
-            ("sampling velocity_m_s", s.velocity_m_s),
-            ("sampling swing_rad", s.swing_rad),
-            ("sampling swing_rate_rad_s", s.swing_rate_rad_s),
-        ] {
-            if !v.is_finite() || !(0.0..=1e3).contains(&v) {
-                return Err(PolicyError(format!("{name} must be in [0, 1000], got {v}")));
-            }
-        }
-        if s.swing_rad >= std::f64::consts::FRAC_PI_2 {
-            return Err(PolicyError(
-                "sampling swing_rad must be below pi/2 (the model is singular there)".into(),
-            ));
-        }
+        self.sampling.validate()?;
         self.starts.validate()
     }
 

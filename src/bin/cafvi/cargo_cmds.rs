@@ -107,8 +107,9 @@ pub struct CargoArgs {
 }
 
 impl CargoArgs {
-    /// The experiment parameters, validated.
-    fn resolve(&self) -> Result<CargoExperimentParams, CliError> {
+    /// Refuses `--weights`, `--box` and `--start` with the wrong count
+    /// (`--box` always takes 4).
+    pub(crate) fn check_counts(&self, weights: usize, start: usize) -> Result<(), CliError> {
         let count = |name: &str, v: &Option<Vec<f64>>, n: usize| match v {
             Some(v) if v.len() != n => Err(CliError::Input(format!(
                 "--{name} takes {n} comma-separated numbers, got {}",
@@ -116,19 +117,56 @@ impl CargoArgs {
             ))),
             _ => Ok(()),
         };
-        count("weights", &self.weights, 6)?;
+        count("weights", &self.weights, weights)?;
         count("box", &self.sampling_box, 4)?;
-        count("start", &self.start, 3)?;
-        let mut p = match &self.params {
-            Some(path) => {
-                let text = std::fs::read_to_string(path)
-                    .map_err(|e| CliError::Input(format!("cannot read {}: {e}", path.display())))?;
-                serde_json::from_str(&text).map_err(|e| {
-                    CliError::Input(format!("{}: not valid parameters: {e}", path.display()))
-                })?
-            }
-            None => CargoExperimentParams::default(),
+        count("start", &self.start, start)
+    }
+
+    /// The parameters of `--params FILE`, or the defaults.
+    pub(crate) fn read_params<P: Default + serde::de::DeserializeOwned>(
+        &self,
+    ) -> Result<P, CliError> {
+        let Some(path) = &self.params else {
+            return Ok(P::default());
         };
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| CliError::Input(format!("cannot read {}: {e}", path.display())))?;
+        serde_json::from_str(&text)
+            .map_err(|e| CliError::Input(format!("{}: not valid parameters: {e}", path.display())))
+    }
+
+    /// Algorithm 1's flags (`--gamma`, `--n-s`, `--max-iterations`,
+    /// `--eps`, `--fixed-states`, `--fit`, `--near-goal`) over `learn`.
+    pub(crate) fn apply_learning(&self, learn: &mut LearnParams) {
+        if let Some(g) = self.gamma {
+            learn.gamma = g;
+        }
+        if let Some(n) = self.n_s {
+            learn.n_s = n;
+        }
+        if let Some(n) = self.max_iterations {
+            learn.max_iterations = n;
+        }
+        if let Some(e) = self.eps {
+            learn.eps_relative = e;
+        }
+        if self.fixed_states {
+            learn.resample_states = false;
+        }
+        match self.fit {
+            Some(FitName::Ls) => learn.fit = FitRule::LeastSquares,
+            Some(FitName::Sign) => learn.fit = FitRule::SignConstrained { margin: 1e-6 },
+            None => {}
+        }
+        if let Some(f) = self.near_goal {
+            learn.near_goal_fraction = f;
+        }
+    }
+
+    /// The experiment parameters, validated.
+    fn resolve(&self) -> Result<CargoExperimentParams, CliError> {
+        self.check_counts(6, 3)?;
+        let mut p: CargoExperimentParams = self.read_params()?;
         match self.preset {
             Some(Preset::Reproduction) => p.task.reward = RewardWeights::reproduction(),
             Some(Preset::B) => p.task.reward = RewardWeights::config_b(),
@@ -145,34 +183,12 @@ impl CargoArgs {
                 swing_rate: w[5],
             };
         }
-        if let Some(g) = self.gamma {
-            p.learn.gamma = g;
-        }
-        if let Some(n) = self.n_s {
-            p.learn.n_s = n;
-        }
-        if let Some(n) = self.max_iterations {
-            p.learn.max_iterations = n;
-        }
-        if let Some(e) = self.eps {
-            p.learn.eps_relative = e;
-        }
+        self.apply_learning(&mut p.learn);
         if let Some(b) = &self.sampling_box {
             p.task.sampling.position_m = b[0];
             p.task.sampling.velocity_m_s = b[1];
             p.task.sampling.swing_rad = b[2];
             p.task.sampling.swing_rate_rad_s = b[3];
-        }
-        if self.fixed_states {
-            p.learn.resample_states = false;
-        }
-        match self.fit {
-            Some(FitName::Ls) => p.learn.fit = FitRule::LeastSquares,
-            Some(FitName::Sign) => p.learn.fit = FitRule::SignConstrained { margin: 1e-6 },
-            None => {}
-        }
-        if let Some(f) = self.near_goal {
-            p.learn.near_goal_fraction = f;
         }
         if let Some(dt) = self.dt {
             p.task.model.dt_s = dt;

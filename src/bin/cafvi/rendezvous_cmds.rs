@@ -4,14 +4,12 @@
 //! `cafvi_lab::experiment::rendezvous`.
 
 use crate::cargo_cmds::{
-    learn_with_progress, parse_policy, status_text, write_trajectory_csv, CargoArgs, FitName,
-    PlanArgs,
+    learn_with_progress, parse_policy, status_text, write_trajectory_csv, CargoArgs, PlanArgs,
 };
 use crate::{print_json, progress, CliError};
 use cafvi_lab::experiment::rendezvous::{
     self as rdv, theta_source, LearnedTheta, MethodRecord, RendezvousExperimentParams,
 };
-use cafvi_lab::learn::FitRule;
 use cafvi_lab::policy::{PolicyError, PolicyKind};
 use cafvi_lab::system::cargo::SwingStep;
 use cafvi_lab::task::rendezvous::{RendezvousMetrics, RendezvousWeights};
@@ -77,29 +75,8 @@ pub fn resolve(
             "{flag} applies to the cargo task only"
         )));
     }
-    let count = |name: &str, v: &Option<Vec<f64>>, n: usize| match v {
-        Some(v) if v.len() != n => Err(CliError::Input(format!(
-            "--{name} takes {n} comma-separated numbers for the rendezvous, got {}",
-            v.len()
-        ))),
-        _ => Ok(()),
-    };
-    count("weights", &cargo.weights, 5)?;
-    count("box", &cargo.sampling_box, 4)?;
-    count("start", &cargo.start, 6)?;
-    let mut p: RendezvousExperimentParams = match &cargo.params {
-        Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| CliError::Input(format!("cannot read {}: {e}", path.display())))?;
-            serde_json::from_str(&text).map_err(|e| {
-                CliError::Input(format!(
-                    "{}: not valid rendezvous parameters: {e}",
-                    path.display()
-                ))
-            })?
-        }
-        None => RendezvousExperimentParams::default(),
-    };
+    cargo.check_counts(5, 6)?;
+    let mut p: RendezvousExperimentParams = cargo.read_params()?;
     let m = &mut p.task.model;
     if let Some(n) = args.vehicles {
         m.vehicles = n;
@@ -148,30 +125,7 @@ pub fn resolve(
         p.task.starts.vehicle_m = [s[0], s[1], s[2]];
         p.task.starts.robot_m = [s[3], s[4], s[5]];
     }
-    let l = &mut p.learn;
-    if let Some(g) = cargo.gamma {
-        l.gamma = g;
-    }
-    if let Some(n) = cargo.n_s {
-        l.n_s = n;
-    }
-    if let Some(n) = cargo.max_iterations {
-        l.max_iterations = n;
-    }
-    if let Some(e) = cargo.eps {
-        l.eps_relative = e;
-    }
-    if cargo.fixed_states {
-        l.resample_states = false;
-    }
-    match cargo.fit {
-        Some(FitName::Ls) => l.fit = FitRule::LeastSquares,
-        Some(FitName::Sign) => l.fit = FitRule::SignConstrained { margin: 1e-6 },
-        None => {}
-    }
-    if let Some(f) = cargo.near_goal {
-        l.near_goal_fraction = f;
-    }
+    cargo.apply_learning(&mut p.learn);
     if let Some(d) = cargo.max_duration {
         p.rollout.max_duration_s = d;
     }
