@@ -24,6 +24,9 @@
 //! | the planner (closed-loop rollout, 50 Hz, 100 s cap) | [`task::rollout`] |
 //! | Algorithm 1, CAFVI, steppable | [`learn`] |
 //! | Table 3, Fig. 5, Fig. 6, the Table 4 flight analogue | [`experiment::cargo`] |
+//! | Sec. 4.3, N vehicles with loads and M ground robots | [`system::rendezvous`] |
+//! | Sec. 4.3, the rendezvous task: features, reward, done rule, starts | [`task::rendezvous`] |
+//! | Figs. 8-9, the rendezvous per policy | [`experiment::rendezvous`] |
 
 #[cfg(feature = "gui")]
 pub mod app;
