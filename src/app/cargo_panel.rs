@@ -18,7 +18,7 @@ use super::frame_stats::WORK_BUDGET;
 use super::learned_theta::{LearnedTheta, SharedTheta};
 use super::palette::{policy_color, policy_label_ui};
 use super::scene3d::OrbitCamera;
-use super::{Nav, Panel};
+use super::{Nav, Panel, RunCommand};
 use crate::policy::PolicyKind;
 use serde::{Deserialize, Serialize};
 
@@ -65,6 +65,32 @@ impl Default for CargoSettings {
             speed: 1.0,
             camera: OrbitCamera::default(),
         }
+    }
+}
+
+impl CargoSettings {
+    /// Why these settings cannot be used: no policy, a start the core
+    /// refuses, a speed outside the slider's range or a camera that is not
+    /// finite (a URL may give any of them).
+    pub fn problem(&self) -> Option<String> {
+        if self.policies.is_empty() {
+            return Some("choose at least one policy".to_owned());
+        }
+        if self.start_m.iter().any(|v| !v.is_finite() || v.abs() > 1e4) {
+            return Some("the start position must be finite and within 1e4 m".to_owned());
+        }
+        if !(0.1..=10.0).contains(&self.speed) {
+            return Some(format!("speed must be in [0.1, 10], got {}", self.speed));
+        }
+        let c = &self.camera;
+        let camera = [c.yaw_rad, c.pitch_rad, c.distance_m]
+            .iter()
+            .chain(&c.target_m)
+            .all(|v| v.is_finite());
+        if !camera || c.distance_m <= 0.0 {
+            return Some("the camera must be finite, at a positive distance".to_owned());
+        }
+        None
     }
 }
 
@@ -160,6 +186,34 @@ impl CargoPanel {
         }
     }
 
+    /// Pauses, or plays (from the start again when at the end).
+    fn play_pause(&mut self) {
+        if self.playing {
+            self.playing = false;
+        } else {
+            let end = self.end_s();
+            if self.t_s >= end && self.runs.as_ref().is_some_and(CargoRuns::is_finished) {
+                self.t_s = 0.0;
+            }
+            self.playing = true;
+        }
+    }
+
+    /// One step of playback: the time between a trajectory's first rows
+    /// (the model's dt), in s.
+    fn step_s(&self) -> f64 {
+        self.runs
+            .as_ref()
+            .and_then(|runs| {
+                runs.runs.iter().find_map(|r| {
+                    let rows = &r.trajectory()?.rows;
+                    Some(rows.get(1)?.t_s - rows.first()?.t_s)
+                })
+            })
+            .filter(|dt| dt.is_finite() && *dt > 0.0)
+            .unwrap_or(0.02)
+    }
+
     /// The longest trajectory planned so far, in s.
     fn end_s(&self) -> f64 {
         self.runs.as_ref().map_or(0.0, |runs| {
@@ -180,15 +234,9 @@ impl CargoPanel {
             {
                 self.t_s = 0.0;
             }
-            if self.playing {
-                if ui.button("Pause").clicked() {
-                    self.playing = false;
-                }
-            } else if ui.button("Play").clicked() {
-                if self.t_s >= end && self.runs.as_ref().is_some_and(CargoRuns::is_finished) {
-                    self.t_s = 0.0;
-                }
-                self.playing = true;
+            let label = if self.playing { "Pause" } else { "Play" };
+            if ui.button(label).clicked() {
+                self.play_pause();
             }
             let mut t = self.t_s;
             let slider = ui.add(
@@ -207,7 +255,12 @@ impl CargoPanel {
     fn controls_inner_ui(&mut self, ui: &mut egui::Ui) {
         let s = &mut self.settings;
         ui.heading("Policies");
+        // Teacher mode offers the paper's three axial policies only.
+        let teacher = super::teacher::is_on(ui.ctx());
         for kind in PolicyKind::ALL {
+            if teacher && !kind.is_axial() {
+                continue;
+            }
             let mut on = s.policies.contains(&kind);
             let text = egui::RichText::new(kind.label()).color(policy_color(kind));
             if ui.checkbox(&mut on, text).changed() {
@@ -269,6 +322,7 @@ impl CargoPanel {
         if ui.button("Reset view").clicked() {
             s.camera = OrbitCamera::default();
         }
+        super::teacher::hidden_note_ui(ui);
     }
 
     fn warnings_ui(ui: &mut egui::Ui, runs: &CargoRuns) {
@@ -392,6 +446,29 @@ impl Panel for CargoPanel {
         self.settings = serde_json::from_value(settings).map_err(|e| e.to_string())?;
         self.key = None;
         Ok(())
+    }
+
+    fn default_settings(&self) -> Option<serde_json::Value> {
+        serde_json::to_value(CargoSettings::default()).ok()
+    }
+
+    fn settings_problem(&self) -> Option<String> {
+        self.settings.problem()
+    }
+
+    fn run_command(&mut self, command: RunCommand) -> bool {
+        match command {
+            RunCommand::PauseResume => self.play_pause(),
+            RunCommand::Step => {
+                self.playing = false;
+                self.t_s = (self.t_s + self.step_s()).min(self.end_s());
+            }
+            RunCommand::Reset => {
+                self.playing = false;
+                self.t_s = 0.0;
+            }
+        }
+        true
     }
 }
 

@@ -15,7 +15,7 @@ use super::learned_theta::{LearnedTheta, SharedTheta};
 use super::learner_controls::{learner_controls_ui, LearnerSettings};
 use super::learner_plots::{learning_curve_ui, theta_plot_ui};
 use super::timed_learner::TimedLearner;
-use super::{Nav, Panel};
+use super::{Nav, Panel, RunCommand};
 use crate::learn::{LearnStatus, Learner};
 use crate::task::cargo::CargoTask;
 use crate::task::Task;
@@ -333,5 +333,29 @@ impl Panel for LearnerPanel {
         self.settings = serde_json::from_value(settings).map_err(|e| e.to_string())?;
         self.built_from = None;
         Ok(())
+    }
+
+    fn default_settings(&self) -> Option<serde_json::Value> {
+        serde_json::to_value(LearnerSettings::default()).ok()
+    }
+
+    fn settings_problem(&self) -> Option<String> {
+        self.settings.check().err()
+    }
+
+    fn run_command(&mut self, command: RunCommand) -> bool {
+        self.sync();
+        match command {
+            RunCommand::PauseResume => self.running = !self.running && !self.finished(),
+            RunCommand::Step => {
+                // As the Step button: the iteration is worked in `logic`,
+                // over frames where it takes longer than one.
+                if !self.running && !self.finished() {
+                    self.stepping = true;
+                }
+            }
+            RunCommand::Reset => self.reset(),
+        }
+        true
     }
 }

@@ -67,6 +67,16 @@ impl LearnerSettings {
         Ok(())
     }
 
+    /// Everything a learner is refused for: [`Self::panel_check`], then the
+    /// core's checks of Algorithm 1's settings and of the task.
+    pub fn check(&self) -> Result<(), String> {
+        self.panel_check()?;
+        let task = crate::task::cargo::CargoTask::new(self.task.clone()).map_err(|e| e.0)?;
+        self.learn
+            .validate(crate::task::Task::basis(&task).dim())
+            .map_err(|e| e.0)
+    }
+
     /// The part of the settings that defines the learner (not speed or plot).
     pub fn run_key(&self) -> (u64, PolicyKind, LearnParams, CargoTaskParams) {
         (
@@ -148,57 +158,61 @@ pub fn learner_controls_ui(ui: &mut egui::Ui, s: &mut LearnerSettings) {
             f64_field_ui(ui, "cw |dη/dt|² (beyond paper)", &mut r.swing_rate, 0.001);
         });
 
-    egui::CollapsingHeader::new("Sampling box (half-widths)")
-        .default_open(true)
-        .show(ui, |ui| {
-            let b = &mut s.task.sampling;
-            f64_field_ui(ui, "p (m)", &mut b.position_m, 0.01);
-            f64_field_ui(ui, "v (m/s)", &mut b.velocity_m_s, 0.01);
-            f64_field_ui(ui, "η (rad)", &mut b.swing_rad, 0.001);
-            f64_field_ui(ui, "dη/dt (rad/s)", &mut b.swing_rate_rad_s, 0.01);
+    // Teacher mode keeps the paper's main parameters only.
+    super::teacher::advanced_ui(ui, |ui| {
+        egui::CollapsingHeader::new("Sampling box (half-widths)")
+            .default_open(true)
+            .show(ui, |ui| {
+                let b = &mut s.task.sampling;
+                f64_field_ui(ui, "p (m)", &mut b.position_m, 0.01);
+                f64_field_ui(ui, "v (m/s)", &mut b.velocity_m_s, 0.01);
+                f64_field_ui(ui, "η (rad)", &mut b.swing_rad, 0.001);
+                f64_field_ui(ui, "dη/dt (rad/s)", &mut b.swing_rate_rad_s, 0.01);
+            });
+
+        egui::CollapsingHeader::new("Load model").show(ui, |ui| {
+            let m = &mut s.task.model;
+            f64_field_ui(ui, "cable length L (m)", &mut m.cable_length_m, 0.01);
+            f64_field_ui(ui, "gravity g (m/s²)", &mut m.gravity_m_s2, 0.01);
+            f64_field_ui(ui, "dt (s)", &mut m.dt_s, 0.001);
+            f64_field_ui(ui, "input bound (m/s²)", &mut m.input_bound_m_s2, 0.01);
+            ui.horizontal(|ui| {
+                ui.label("swing step");
+                ui.selectable_value(&mut m.swing_step, SwingStep::SemiImplicit, "semi-implicit");
+                ui.selectable_value(&mut m.swing_step, SwingStep::PrintedEq16, "printed eq. 16");
+            });
         });
 
-    egui::CollapsingHeader::new("Load model").show(ui, |ui| {
-        let m = &mut s.task.model;
-        f64_field_ui(ui, "cable length L (m)", &mut m.cable_length_m, 0.01);
-        f64_field_ui(ui, "gravity g (m/s²)", &mut m.gravity_m_s2, 0.01);
-        f64_field_ui(ui, "dt (s)", &mut m.dt_s, 0.001);
-        f64_field_ui(ui, "input bound (m/s²)", &mut m.input_bound_m_s2, 0.01);
-        ui.horizontal(|ui| {
-            ui.label("swing step");
-            ui.selectable_value(&mut m.swing_step, SwingStep::SemiImplicit, "semi-implicit");
-            ui.selectable_value(&mut m.swing_step, SwingStep::PrintedEq16, "printed eq. 16");
+        egui::CollapsingHeader::new("Goal set").show(ui, |ui| {
+            let g = &mut s.task.goal;
+            f64_field_ui(ui, "|p| ≤ (m)", &mut g.position_m, 0.001);
+            f64_field_ui(ui, "|v| ≤ (m/s)", &mut g.velocity_m_s, 0.001);
+            f64_field_ui(ui, "|η| ≤ (rad)", &mut g.swing_rad, 0.001);
+            f64_field_ui(ui, "|dη/dt| ≤ (rad/s)", &mut g.swing_rate_rad_s, 0.001);
+        });
+
+        egui::CollapsingHeader::new("Beyond the paper").show(ui, |ui| {
+            let l = &mut s.learn;
+            f64_field_ui(ui, "near-goal share", &mut l.near_goal_fraction, 0.01);
+            f64_field_ui(ui, "near-goal scale", &mut l.near_goal_scale, 0.01);
+            sci_field_ui(ui, "divergence ratio", &mut l.divergence_ratio);
+            let mut constrained = matches!(l.fit, FitRule::SignConstrained { .. });
+            if ui
+                .checkbox(&mut constrained, "sign-constrained fit (θ ≤ −margin)")
+                .changed()
+            {
+                l.fit = if constrained {
+                    FitRule::SignConstrained { margin: 1e-3 }
+                } else {
+                    FitRule::LeastSquares
+                };
+            }
+            if let FitRule::SignConstrained { margin } = &mut l.fit {
+                sci_field_ui(ui, "margin", margin);
+            }
         });
     });
-
-    egui::CollapsingHeader::new("Goal set").show(ui, |ui| {
-        let g = &mut s.task.goal;
-        f64_field_ui(ui, "|p| ≤ (m)", &mut g.position_m, 0.001);
-        f64_field_ui(ui, "|v| ≤ (m/s)", &mut g.velocity_m_s, 0.001);
-        f64_field_ui(ui, "|η| ≤ (rad)", &mut g.swing_rad, 0.001);
-        f64_field_ui(ui, "|dη/dt| ≤ (rad/s)", &mut g.swing_rate_rad_s, 0.001);
-    });
-
-    egui::CollapsingHeader::new("Beyond the paper").show(ui, |ui| {
-        let l = &mut s.learn;
-        f64_field_ui(ui, "near-goal share", &mut l.near_goal_fraction, 0.01);
-        f64_field_ui(ui, "near-goal scale", &mut l.near_goal_scale, 0.01);
-        sci_field_ui(ui, "divergence ratio", &mut l.divergence_ratio);
-        let mut constrained = matches!(l.fit, FitRule::SignConstrained { .. });
-        if ui
-            .checkbox(&mut constrained, "sign-constrained fit (θ ≤ −margin)")
-            .changed()
-        {
-            l.fit = if constrained {
-                FitRule::SignConstrained { margin: 1e-3 }
-            } else {
-                FitRule::LeastSquares
-            };
-        }
-        if let FitRule::SignConstrained { margin } = &mut l.fit {
-            sci_field_ui(ui, "margin", margin);
-        }
-    });
+    super::teacher::hidden_note_ui(ui);
 
     if ui.button("Default settings").clicked() {
         *s = LearnerSettings::default();

@@ -52,6 +52,7 @@ mod fig3_job;
 mod fig4_job;
 mod frame_stats;
 pub mod heatmap;
+mod keys;
 pub mod learned_theta;
 mod learner;
 mod learner_controls;
@@ -73,17 +74,20 @@ pub mod scene3d;
 mod shell;
 pub mod state;
 mod table2_view;
+pub mod teacher;
 mod theme;
 mod timed_learner;
 #[cfg(target_arch = "wasm32")]
 mod url_hash;
+pub mod url_state;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 
 pub use cargo_panel::CargoPanel;
+pub use keys::KEY_HELP;
 pub use learner::LearnerPanel;
 pub use nav::{Nav, PanelInfo};
-pub use panel::Panel;
+pub use panel::{Panel, RunCommand};
 pub use registry::panels;
 pub use rendezvous_panel::RendezvousPanel;
 pub use shell::{LabApp, StartUp};

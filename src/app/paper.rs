@@ -298,6 +298,10 @@ impl Panel for PaperPanel {
         self.settings = serde_json::from_value(settings).map_err(|err| err.to_string())?;
         Ok(())
     }
+
+    fn default_settings(&self) -> Option<serde_json::Value> {
+        serde_json::to_value(PaperSettings::default()).ok()
+    }
 }
 
 #[cfg(test)]

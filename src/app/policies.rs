@@ -374,6 +374,14 @@ impl Panel for PoliciesPanel {
         self.settings = settings;
         Ok(())
     }
+
+    fn default_settings(&self) -> Option<serde_json::Value> {
+        serde_json::to_value(PoliciesSettings::default()).ok()
+    }
+
+    fn settings_problem(&self) -> Option<String> {
+        self.settings.problem()
+    }
 }
 
 #[cfg(test)]

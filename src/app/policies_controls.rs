@@ -45,6 +45,24 @@ impl PoliciesSettings {
         }
     }
 
+    /// Why these settings cannot be shown: a grid the core refuses, or a
+    /// resolution outside the sliders' 2..=401 (a URL may give any number).
+    pub fn problem(&self) -> Option<String> {
+        [&self.coefficient_rotation, &self.eccentricity_rotation]
+            .into_iter()
+            .find_map(|params| {
+                if let Err(e) = params.validate() {
+                    return Some(e.to_string());
+                }
+                [params.x.steps, params.y.steps]
+                    .into_iter()
+                    .find(|steps| !(2..=MAX_STEPS).contains(steps))
+                    .map(|steps| {
+                        format!("a grid takes 2 to {MAX_STEPS} steps per axis, got {steps}")
+                    })
+            })
+    }
+
     /// Makes each grid's `axes` field match the grid it is stored as (a
     /// stored file may say otherwise).
     pub fn normalise(&mut self) {
@@ -87,10 +105,13 @@ fn degrees_slider_ui(ui: &mut egui::Ui, radians: &mut f64, text: &str) -> bool {
     false
 }
 
+/// The finest grid the panel computes, in steps per axis.
+pub const MAX_STEPS: usize = 401;
+
 fn steps_slider_ui(ui: &mut egui::Ui, axis: &mut GridAxis, text: &str) {
-    let mut steps = axis.steps.clamp(2, 401);
+    let mut steps = axis.steps.clamp(2, MAX_STEPS);
     if ui
-        .add(egui::Slider::new(&mut steps, 2..=401).text(text))
+        .add(egui::Slider::new(&mut steps, 2..=MAX_STEPS).text(text))
         .changed()
     {
         axis.steps = steps;
@@ -129,36 +150,40 @@ pub fn controls_ui(ui: &mut egui::Ui, settings: &mut PoliciesSettings) {
     value_slider_ui(ui, &mut params.e, -50.0..=50.0, "e");
     value_slider_ui(ui, &mut params.f, -50.0..=50.0, "f");
 
-    ui.separator();
-    match view {
-        Fig3Axes::CoefficientRotation => {
-            ui.strong("c range");
-            value_slider_ui(ui, &mut params.x.min, -30.0..=30.0, "c min");
-            value_slider_ui(ui, &mut params.x.max, -30.0..=30.0, "c max");
-            ui.strong("α range (deg)");
-            degrees_slider_ui(ui, &mut params.y.min, "α min");
-            degrees_slider_ui(ui, &mut params.y.max, "α max");
+    // Teacher mode keeps the quadratic's coefficients only.
+    super::teacher::advanced_ui(ui, |ui| {
+        ui.separator();
+        match view {
+            Fig3Axes::CoefficientRotation => {
+                ui.strong("c range");
+                value_slider_ui(ui, &mut params.x.min, -30.0..=30.0, "c min");
+                value_slider_ui(ui, &mut params.x.max, -30.0..=30.0, "c max");
+                ui.strong("α range (deg)");
+                degrees_slider_ui(ui, &mut params.y.min, "α min");
+                degrees_slider_ui(ui, &mut params.y.max, "α max");
+            }
+            Fig3Axes::EccentricityRotation => {
+                ui.strong("eccentricity range");
+                value_slider_ui(ui, &mut params.x.min, 0.0..=0.999, "ecc. min");
+                value_slider_ui(ui, &mut params.x.max, 0.0..=0.999, "ecc. max");
+                ui.strong("major axis angle range (deg)");
+                degrees_slider_ui(ui, &mut params.y.min, "angle min");
+                degrees_slider_ui(ui, &mut params.y.max, "angle max");
+            }
         }
-        Fig3Axes::EccentricityRotation => {
-            ui.strong("eccentricity range");
-            value_slider_ui(ui, &mut params.x.min, 0.0..=0.999, "ecc. min");
-            value_slider_ui(ui, &mut params.x.max, 0.0..=0.999, "ecc. max");
-            ui.strong("major axis angle range (deg)");
-            degrees_slider_ui(ui, &mut params.y.min, "angle min");
-            degrees_slider_ui(ui, &mut params.y.max, "angle max");
-        }
-    }
-    ui.strong("grid resolution");
-    steps_slider_ui(ui, &mut params.x, "columns");
-    steps_slider_ui(ui, &mut params.y, "rows");
+        ui.strong("grid resolution");
+        steps_slider_ui(ui, &mut params.x, "columns");
+        steps_slider_ui(ui, &mut params.y, "rows");
 
-    ui.separator();
-    ui.strong("input box U = [-B, B]²");
-    let mut bound = params.upper[0];
-    if value_slider_ui(ui, &mut bound, 0.1..=20.0, "B") {
-        params.lower = [-bound, -bound];
-        params.upper = [bound, bound];
-    }
+        ui.separator();
+        ui.strong("input box U = [-B, B]²");
+        let mut bound = params.upper[0];
+        if value_slider_ui(ui, &mut bound, 0.1..=20.0, "B") {
+            params.lower = [-bound, -bound];
+            params.upper = [bound, bound];
+        }
+    });
+    super::teacher::hidden_note_ui(ui);
 
     ui.separator();
     if ui

@@ -18,9 +18,11 @@ pub enum Route {
 pub const MAX_SHOWN_CHARS: usize = 40;
 
 /// Resolves `hash` (with or without the leading `#`, any case, surrounding
-/// white space ignored) against the registry's panel ids.
+/// white space and any `?parameters` ignored) against the registry's panel
+/// ids.
 pub fn route_from_hash(hash: &str, ids: &[&str]) -> Route {
-    let wanted = hash.trim().trim_start_matches('#').trim();
+    let wanted = hash.trim().trim_start_matches('#');
+    let wanted = wanted.split('?').next().unwrap_or_default().trim();
     if wanted.is_empty() {
         return Route::Empty;
     }
@@ -56,6 +58,8 @@ mod tests {
         assert_eq!(route_from_hash("#paper", &IDS), Route::Panel(0));
         assert_eq!(route_from_hash("policies", &IDS), Route::Panel(1));
         assert_eq!(route_from_hash(" #Policies ", &IDS), Route::Panel(1));
+        assert_eq!(route_from_hash("#policies?a=1", &IDS), Route::Panel(1));
+        assert_eq!(route_from_hash("#?a=1", &IDS), Route::Empty);
     }
 
     #[test]

@@ -6,7 +6,7 @@
 
 use super::fig4_job::{Fig4Job, Fig4Plan, Measurement, Status};
 use super::palette::{policy_color, policy_label_ui, policy_marker};
-use super::{Nav, Panel};
+use super::{Nav, Panel, RunCommand};
 use crate::policy::PolicyKind;
 use egui_plot::{GridInput, GridMark, Legend, Line, Plot, PlotPoints, Points};
 use serde::{Deserialize, Serialize};
@@ -46,6 +46,30 @@ impl Default for ScalingSettings {
 }
 
 impl ScalingSettings {
+    /// Why these settings are out of the controls' ranges (a URL may give
+    /// any number); [`Self::plan`] would clamp them.
+    fn problem(&self) -> Option<String> {
+        if !(1..=1024).contains(&self.max_dim) {
+            return Some(format!(
+                "largest d_u must be in [1, 1024], got {}",
+                self.max_dim
+            ));
+        }
+        if !(1..=10_000_000).contains(&self.max_samples) {
+            return Some(format!(
+                "most samples must be in [1, 10^7], got {}",
+                self.max_samples
+            ));
+        }
+        if !(1.0..=100.0).contains(&self.frame_budget_ms) {
+            return Some(format!(
+                "ms per frame must be in [1, 100], got {}",
+                self.frame_budget_ms
+            ));
+        }
+        None
+    }
+
     /// What to measure, with every setting brought into its range (a NaN
     /// frame budget, which a typed "nan" could give, becomes the default).
     fn plan(&self) -> Fig4Plan {
@@ -260,13 +284,15 @@ impl Panel for ScalingPanel {
                 .logarithmic(true)
                 .text("largest d_u (axial)"),
         );
-        ui.add(
-            egui::Slider::new(&mut s.max_samples, 1_000..=10_000_000)
-                .logarithmic(true)
-                .text("most samples (grids)"),
-        );
-        ui.add(egui::Slider::new(&mut s.frame_budget_ms, 1.0..=50.0).text("ms per frame"));
-        ui.checkbox(&mut s.include_hoo, "also HOO (option)");
+        super::teacher::advanced_ui(ui, |ui| {
+            ui.add(
+                egui::Slider::new(&mut s.max_samples, 1_000..=10_000_000)
+                    .logarithmic(true)
+                    .text("most samples (grids)"),
+            );
+            ui.add(egui::Slider::new(&mut s.frame_budget_ms, 1.0..=50.0).text("ms per frame"));
+            ui.checkbox(&mut s.include_hoo, "also HOO (option)");
+        });
         ui.add(egui::Slider::new(&mut s.seed, 0..=99).text("seed"));
         ui.checkbox(&mut s.log_x, "d_u on a log scale");
         ui.separator();
@@ -283,6 +309,7 @@ impl Panel for ScalingPanel {
             "Measuring runs in the frame, a few decisions at a time; a decision that would \
              not fit in the frame's time is skipped and said so in the table.",
         );
+        super::teacher::hidden_note_ui(ui);
     }
 
     fn content_ui(&mut self, ui: &mut egui::Ui, _nav: &mut Nav<'_>) {
@@ -327,6 +354,27 @@ impl Panel for ScalingPanel {
     fn load_settings(&mut self, settings: serde_json::Value) -> Result<(), String> {
         self.settings = serde_json::from_value(settings).map_err(|e| e.to_string())?;
         Ok(())
+    }
+
+    fn default_settings(&self) -> Option<serde_json::Value> {
+        serde_json::to_value(ScalingSettings::default()).ok()
+    }
+
+    fn settings_problem(&self) -> Option<String> {
+        self.settings.problem()
+    }
+
+    fn run_command(&mut self, command: RunCommand) -> bool {
+        match command {
+            RunCommand::PauseResume => self.paused = !self.paused,
+            RunCommand::Step => {
+                if let Some(job) = self.job.as_mut() {
+                    job.step();
+                }
+            }
+            RunCommand::Reset => self.job = None,
+        }
+        true
     }
 }
 

@@ -1,20 +1,36 @@
 //! [`LabApp`]: the eframe app around the panels: top bar, tabs, dark/light
-//! switch, notes, persistence and, on the web, the URL hash.
+//! switch, notes, persistence, keys, the help overlay and the URL hash
+//! (`#cargo?seed=3`: the panel shown and its settings; see
+//! [`super::url_state`]).
 
 use super::frame_stats::FrameStats;
+use super::keys::{pressed, KeyAction, KEY_HELP};
 use super::notes::Notes;
+use super::panel::RunCommand;
 use super::route::{route_from_hash, Route};
 use super::state::{decode_state, encode_state, AppState, STORAGE_KEY};
 use super::theme::theme_switch_ui;
-use super::{panels, Nav, Panel, PanelInfo, ThemeChoice};
+use super::url_state::{join_hash, split_hash};
+use super::{panels, teacher, Nav, Panel, PanelInfo, ThemeChoice};
 use web_time::Instant;
+
+/// The shell's own URL parameter: `teacher=1` turns teacher mode on.
+pub const TEACHER_KEY: &str = "teacher";
+
+/// How long "Link copied" shows, in s.
+const COPIED_SHOWN_S: f64 = 4.0;
+
+/// The window width (points) under which the controls stack above the
+/// content instead of beside it (a phone held upright).
+pub const NARROW_WIDTH: f32 = 700.0;
 
 /// What the lab finds when it starts.
 #[derive(Clone, Debug, Default)]
 pub struct StartUp {
     /// The state stored by an earlier start, as stored (JSON), if any.
     pub stored_state: Option<String>,
-    /// The URL hash (`#paper`), on the web.
+    /// The URL hash (`#paper`, `#cargo?seed=3`): on the web the page's,
+    /// natively the first command-line argument.
     pub url_hash: Option<String>,
 }
 
@@ -33,6 +49,15 @@ pub struct LabApp {
     /// Whether to save at the next frame: the stored state was unreadable
     /// and has been reset, so the damaged copy is overwritten at once.
     save_now: bool,
+    /// Teacher mode: the panels hide their advanced controls.
+    teacher: bool,
+    /// Whether the help overlay shows.
+    help_open: bool,
+    /// When (egui time, s) the link was last copied, and what was copied.
+    copied: Option<(f64, String)>,
+    /// Whether the controls show, on a narrow window (they stack above the
+    /// content there).
+    narrow_controls_open: bool,
     /// The URL hash as last seen or written, on the web.
     #[cfg(target_arch = "wasm32")]
     seen_hash: Option<String>,
@@ -42,6 +67,12 @@ pub struct LabApp {
     frame_start: Option<Instant>,
     /// The lab's own work per frame.
     frame_stats: FrameStats,
+    /// When (egui time, s) the hash was last written, on the web.
+    #[cfg(target_arch = "wasm32")]
+    hash_written_s: f64,
+    /// The panel the page's title names, on the web.
+    #[cfg(target_arch = "wasm32")]
+    titled: Option<usize>,
 }
 
 impl LabApp {
@@ -54,14 +85,20 @@ impl LabApp {
         #[cfg(target_arch = "wasm32")]
         let url_hash = super::url_hash::read();
         #[cfg(not(target_arch = "wasm32"))]
-        let url_hash = None;
-        Self::from_start(
+        let url_hash = std::env::args().nth(1);
+        #[allow(unused_mut)]
+        let mut app = Self::from_start(
             panels(),
             StartUp {
                 stored_state,
-                url_hash,
+                url_hash: url_hash.clone(),
             },
-        )
+        );
+        #[cfg(target_arch = "wasm32")]
+        {
+            app.seen_hash = url_hash;
+        }
+        app
     }
 
     /// The lab with these panels (the first is the default), started from
@@ -106,13 +143,21 @@ impl LabApp {
             notes,
             started: false,
             save_now,
+            teacher: state.teacher,
+            help_open: false,
+            copied: None,
+            narrow_controls_open: false,
             #[cfg(target_arch = "wasm32")]
             seen_hash: None,
             origin: Instant::now(),
             frame_start: None,
             frame_stats: FrameStats::default(),
+            #[cfg(target_arch = "wasm32")]
+            hash_written_s: 0.0,
+            #[cfg(target_arch = "wasm32")]
+            titled: None,
         };
-        match app.route(start.url_hash.as_deref().unwrap_or_default()) {
+        match app.open_hash(start.url_hash.as_deref().unwrap_or_default()) {
             Route::Empty => {
                 if let Route::Unknown(shown) = app.route(&state.panel) {
                     let note = format!(
@@ -122,10 +167,88 @@ impl LabApp {
                     app.notes.push(note);
                 }
             }
-            Route::Panel(_) => {}
-            Route::Unknown(shown) => app.note_unknown_hash(&shown),
+            Route::Panel(_) | Route::Unknown(_) => {}
         }
         app
+    }
+
+    /// Opens a URL hash: shows the panel it names and, where the hash has a
+    /// `?`, the settings it gives (the paper's defaults, then each
+    /// parameter; one that cannot be used is skipped with a note) and
+    /// teacher mode as it says. A bare `#panel` keeps the stored settings.
+    /// An unknown panel gets a note.
+    fn open_hash(&mut self, hash: &str) -> Route {
+        let parts = split_hash(hash);
+        for note in parts.notes {
+            self.notes.push(note);
+        }
+        let route = self.route(&parts.id);
+        match &route {
+            Route::Panel(_) if !parts.has_query => {}
+            Route::Panel(index) => {
+                let mut teacher = false;
+                let mut rest = Vec::new();
+                for (key, value) in parts.pairs {
+                    if key != TEACHER_KEY {
+                        rest.push((key, value));
+                    } else if let Some(on) = parse_flag(&value) {
+                        teacher = on;
+                    } else {
+                        self.notes.push(format!(
+                            "URL parameter {TEACHER_KEY}={value} ignored: not 1 or 0."
+                        ));
+                    }
+                }
+                self.teacher = teacher;
+                let notes = self.panels[*index].apply_url_state(&rest);
+                for note in notes {
+                    self.notes.push(note);
+                }
+            }
+            Route::Unknown(shown) => {
+                let shown = shown.clone();
+                self.note_unknown_hash(&shown);
+            }
+            Route::Empty => {}
+        }
+        route
+    }
+
+    /// The URL hash of the view shown: the panel, `?`, its settings that
+    /// differ from the paper's defaults, and teacher mode when on. Opening it
+    /// (`StartUp::url_hash`, or the page's URL) restores the view.
+    pub fn url_hash(&self) -> String {
+        let Some(panel) = self.panels.get(self.active) else {
+            return String::new();
+        };
+        let mut pairs = panel.url_state();
+        if self.teacher {
+            pairs.push((TEACHER_KEY.to_owned(), "1".to_owned()));
+        }
+        join_hash(panel.id(), &pairs)
+    }
+
+    /// Whether teacher mode is on.
+    pub fn teacher(&self) -> bool {
+        self.teacher
+    }
+
+    /// Whether the help overlay shows.
+    pub fn help_open(&self) -> bool {
+        self.help_open
+    }
+
+    /// The link to the view shown: the page's address with
+    /// [`LabApp::url_hash`] on the web; natively the hash alone (the native
+    /// lab opens it as its first argument: `cafvi-lab '#cargo?seed=3'`).
+    pub fn share_link(&self) -> String {
+        let hash = self.url_hash();
+        #[cfg(target_arch = "wasm32")]
+        {
+            format!("{}{hash}", super::url_hash::page_address())
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        hash
     }
 
     /// Resolves a panel id or URL hash and shows that panel if it names one.
@@ -185,6 +308,7 @@ impl LabApp {
                 .iter()
                 .filter_map(|panel| Some((panel.id().to_owned(), panel.save_settings()?)))
                 .collect(),
+            teacher: self.teacher,
             ..AppState::default()
         }
     }
@@ -194,32 +318,144 @@ impl LabApp {
         if index < self.panels.len() {
             self.active = index;
             #[cfg(target_arch = "wasm32")]
-            if let Some(info) = self.active_panel() {
-                let hash = super::route::hash_for(info.id);
+            {
+                let hash = self.url_hash();
                 super::url_hash::push(&hash);
                 self.seen_hash = Some(hash);
             }
         }
     }
 
-    /// Follows a URL hash changed by a person (typed, or back/forward), and
-    /// keeps the hash naming the panel shown.
-    #[cfg(target_arch = "wasm32")]
-    fn sync_url_hash(&mut self) {
-        let hash = super::url_hash::read().unwrap_or_default();
-        if self.seen_hash.as_deref() == Some(hash.as_str()) {
-            return;
-        }
-        if let Route::Unknown(shown) = self.route(&hash) {
-            self.note_unknown_hash(&shown);
-        }
-        if let Some(info) = self.active_panel() {
-            let canonical = super::route::hash_for(info.id);
-            if canonical != hash {
-                super::url_hash::replace(&canonical);
+    /// Does what this frame's key presses ask.
+    fn handle_keys(&mut self, ctx: &egui::Context) {
+        for action in pressed(ctx) {
+            match action {
+                KeyAction::Run(command) => {
+                    if let Some(panel) = self.panels.get_mut(self.active) {
+                        panel.run_command(command);
+                    }
+                }
+                KeyAction::Panel(index) => self.select(index),
+                KeyAction::ToggleHelp => self.help_open = !self.help_open,
+                KeyAction::CloseHelp => self.help_open = false,
             }
-            self.seen_hash = Some(canonical);
         }
+    }
+
+    /// Copies the link to the view shown to the clipboard.
+    fn copy_link(&mut self, ctx: &egui::Context) {
+        let link = self.share_link();
+        ctx.copy_text(link.clone());
+        self.copied = Some((ctx.input(|i| i.time), link));
+    }
+
+    /// Follows a URL hash changed by a person (typed, or back/forward), and
+    /// keeps the hash naming the view shown (rewritten at most four times a
+    /// second while a slider moves; browsers throttle faster history edits).
+    #[cfg(target_arch = "wasm32")]
+    fn sync_url_hash(&mut self, now_s: f64) {
+        let hash = super::url_hash::read().unwrap_or_default();
+        if self.seen_hash.as_deref() != Some(hash.as_str()) {
+            self.open_hash(&hash);
+            self.seen_hash = Some(hash.clone());
+            self.hash_written_s = f64::NEG_INFINITY;
+        }
+        let canonical = self.url_hash();
+        if canonical != hash && now_s - self.hash_written_s >= 0.25 {
+            super::url_hash::replace(&canonical);
+            self.seen_hash = Some(canonical);
+            self.hash_written_s = now_s;
+        }
+        if self.titled != Some(self.active) {
+            self.titled = Some(self.active);
+            let name = self.active_panel().map_or("", |info| info.name);
+            super::web::set_title(&format!("cafvi-lab: {name}"));
+        }
+    }
+
+    /// Copy link, Reset to paper defaults and Help, after the tabs.
+    fn tools_ui(&mut self, ui: &mut egui::Ui) {
+        ui.separator();
+        if ui
+            .button("Copy link")
+            .on_hover_text("A link that opens this view: the panel and its settings")
+            .clicked()
+        {
+            self.copy_link(ui.ctx());
+        }
+        let has_defaults = self
+            .panels
+            .get(self.active)
+            .is_some_and(|panel| panel.default_settings().is_some());
+        if ui
+            .add_enabled(has_defaults, egui::Button::new("Reset to paper defaults"))
+            .on_hover_text("This panel's settings back to the paper's values")
+            .clicked()
+        {
+            if let Some(panel) = self.panels.get_mut(self.active) {
+                panel.reset_settings();
+            }
+        }
+        if ui
+            .selectable_label(self.help_open, "Help (F1)")
+            .on_hover_text("Keys, and what the lab keeps")
+            .clicked()
+        {
+            self.help_open = !self.help_open;
+        }
+        let now = ui.input(|i| i.time);
+        if let Some((at, link)) = &self.copied {
+            if now - at < COPIED_SHOWN_S {
+                ui.weak("Link copied").on_hover_text(link.as_str());
+                ui.ctx()
+                    .request_repaint_after(web_time::Duration::from_millis(500));
+            }
+        }
+    }
+
+    /// The help overlay: the keys, the buttons they match, and teacher mode.
+    fn help_ui(&mut self, ctx: &egui::Context) {
+        let mut open = self.help_open;
+        let mut run = None;
+        egui::Window::new("Help: keys and links")
+            .open(&mut open)
+            .collapsible(false)
+            .resizable(false)
+            .anchor(egui::Align2::CENTER_CENTER, [0.0, 0.0])
+            .show(ctx, |ui| {
+                egui::Grid::new("help keys")
+                    .striped(true)
+                    .spacing([16.0, 4.0])
+                    .show(ui, |ui| {
+                        for (key, what) in KEY_HELP {
+                            ui.strong(key);
+                            ui.label(what);
+                            ui.end_row();
+                        }
+                    });
+                ui.horizontal(|ui| {
+                    ui.label("The same by mouse or touch:");
+                    for (label, command) in [
+                        ("Pause / resume (Space)", RunCommand::PauseResume),
+                        ("Step (.)", RunCommand::Step),
+                        ("Reset run (R)", RunCommand::Reset),
+                    ] {
+                        if ui.button(label).clicked() {
+                            run = Some(command);
+                        }
+                    }
+                });
+                ui.separator();
+                ui.label(
+                    "The URL names the panel and every setting that differs from the paper's                      (Copy link copies it); a setting it gives that cannot be used is skipped                      with a note. Settings are also kept in this browser between visits.",
+                );
+                ui.checkbox(&mut self.teacher, "Teacher mode: hide advanced controls")
+                    .on_hover_text("the URL flag teacher=1");
+            });
+        if let (Some(command), Some(panel)) = (run, self.panels.get_mut(self.active)) {
+            panel.run_command(command);
+        }
+        self.help_open = open && self.help_open;
     }
 
     /// The top bar: the dark/light switch, then one tab per panel.
@@ -241,6 +477,7 @@ impl LabApp {
             if let Some(index) = clicked {
                 self.select(index);
             }
+            self.tools_ui(ui);
         });
     }
 
@@ -261,16 +498,36 @@ impl LabApp {
             });
             return;
         };
-        egui::Panel::left("controls")
-            .resizable(true)
-            .default_size(240.0)
-            .size_range(160.0..=480.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    ui.add_space(4.0);
-                    panel.controls_ui(ui);
-                });
+        if ui.available_width() < NARROW_WIDTH {
+            // A phone held upright: the controls fold above the content.
+            let open = &mut self.narrow_controls_open;
+            egui::Panel::top("controls_narrow").show(ui, |ui| {
+                let label = if *open {
+                    "Hide controls"
+                } else {
+                    "Show controls"
+                };
+                if ui.selectable_label(*open, label).clicked() {
+                    *open = !*open;
+                }
+                if *open {
+                    egui::ScrollArea::vertical()
+                        .max_height(ui.ctx().content_rect().height() * 0.45)
+                        .show(ui, |ui| panel.controls_ui(ui));
+                }
             });
+        } else {
+            egui::Panel::left("controls")
+                .resizable(true)
+                .default_size(240.0)
+                .size_range(160.0..=480.0)
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| {
+                        ui.add_space(4.0);
+                        panel.controls_ui(ui);
+                    });
+                });
+        }
         let mut nav = Nav::new(&self.infos);
         egui::CentralPanel::default().show(ui, |ui| panel.content_ui(ui, &mut nav));
         if let Some(index) = nav.requested() {
@@ -283,7 +540,9 @@ impl eframe::App for LabApp {
     fn logic(&mut self, ctx: &egui::Context, _frame: &mut eframe::Frame) {
         self.frame_start = Some(Instant::now());
         #[cfg(target_arch = "wasm32")]
-        self.sync_url_hash();
+        self.sync_url_hash(ctx.input(|i| i.time));
+        self.handle_keys(ctx);
+        teacher::set(ctx, self.teacher);
         if self.applied_theme != Some(self.theme) {
             self.theme.apply(ctx);
             self.applied_theme = Some(self.theme);
@@ -295,6 +554,10 @@ impl eframe::App for LabApp {
 
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         self.shell_ui(ui);
+        if self.help_open {
+            let ctx = ui.ctx().clone();
+            self.help_ui(&ctx);
+        }
         if self.save_now {
             self.save_now = false;
             if let Some(storage) = frame.storage_mut() {
@@ -319,6 +582,15 @@ impl eframe::App for LabApp {
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         storage.set_string(STORAGE_KEY, encode_state(&self.state()));
+    }
+}
+
+/// `1`/`true` or `0`/`false`.
+fn parse_flag(text: &str) -> Option<bool> {
+    match text {
+        "1" | "true" => Some(true),
+        "0" | "false" => Some(false),
+        _ => None,
     }
 }
 

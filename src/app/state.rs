@@ -34,6 +34,8 @@ pub struct AppState {
     pub panel: String,
     /// Each panel's settings, by panel id, as the panel saved them.
     pub panels: BTreeMap<String, serde_json::Value>,
+    /// Teacher mode (advanced controls hidden); a URL hash overrides it.
+    pub teacher: bool,
 }
 
 impl Default for AppState {
@@ -43,6 +45,7 @@ impl Default for AppState {
             theme: ThemeChoice::default(),
             panel: String::new(),
             panels: BTreeMap::new(),
+            teacher: false,
         }
     }
 }

@@ -2,6 +2,19 @@
 //! asks for a frame on every `hashchange`, so the shell sees a hash that a
 //! person typed, or went back or forward to, at its next frame.)
 
+/// The page's address without its hash (`https://host/path/`), or an
+/// empty string without a window.
+pub fn page_address() -> String {
+    let Some(window) = web_sys::window() else {
+        return String::new();
+    };
+    let href = window.location().href().unwrap_or_default();
+    match href.split_once('#') {
+        Some((address, _)) => address.to_owned(),
+        None => href,
+    }
+}
+
 /// The current hash with its `#`, or `None` without a window.
 pub fn read() -> Option<String> {
     web_sys::window()?.location().hash().ok()

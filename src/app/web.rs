@@ -89,6 +89,13 @@ fn bench() -> Result<(), String> {
     Ok(())
 }
 
+/// Sets the page's title (the browser's tab, and what tests read).
+pub fn set_title(title: &str) {
+    if let Some(document) = web_sys::window().and_then(|window| window.document()) {
+        document.set_title(title);
+    }
+}
+
 /// Puts `message` where the loading text was.
 fn show_error(message: &str) {
     let loading = web_sys::window()

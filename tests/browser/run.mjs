@@ -171,8 +171,10 @@ async function main() {
     if (lightLuma < darkLuma + 60) {
       fail(`the light theme is not lighter: mean luma ${darkLuma.toFixed(0)} -> ${lightLuma.toFixed(0)}`);
     }
+    // The lab writes the whole view into the hash: "#paper?" is the Paper
+    // panel at the paper's defaults.
     const hash = await page.evaluate(() => location.hash);
-    if (hash !== "#paper") fail(`the URL hash is ${JSON.stringify(hash)}, expected "#paper"`);
+    if (hash !== "#paper?") fail(`the URL hash is ${JSON.stringify(hash)}, expected "#paper?"`);
     checkNoErrors("after clicking Light");
 
     // 3. Reload on an unknown hash: the lab falls back to #paper (with a note).
@@ -181,7 +183,7 @@ async function main() {
     await settle();
     await page.screenshot({ path: join(OUT, "03-unknown-hash.png") });
     const fallback = await page.evaluate(() => location.hash);
-    if (fallback !== "#paper") fail(`an unknown hash became ${JSON.stringify(fallback)}, expected "#paper"`);
+    if (fallback !== "#paper?") fail(`an unknown hash became ${JSON.stringify(fallback)}, expected "#paper?"`);
     checkNoErrors("on an unknown hash");
 
     const warned = (text) => log.some((line) => line.startsWith("[warning]") && line.includes(text));
@@ -237,6 +239,36 @@ async function main() {
       reports: frame,
     }));
     if (worst.p99 > FRAME_P99_FAIL_MS) fail(`${frameLine}: over the ${FRAME_P99_FAIL_MS} ms bound`);
+
+    // 6. A shared link restores its view: the Learner panel with a seed, a
+    // small n_s and teacher mode, and a gamma out of range. The lab shows
+    // the panel (the page title names it), drops the bad gamma with a note,
+    // and writes the rest back in its own order, so the hash it shows is
+    // what it holds.
+    const shared = "#learner?seed=7&teacher=1&learn.gamma=2&learn.n_s=40";
+    await page.goto(`${base}index.html${shared}`);
+    await waitForStart(5);
+    await settle();
+    await page.screenshot({ path: join(OUT, "05-shared-link.png") });
+    const restored = await page.evaluate(() => location.hash);
+    const expected = "#learner?learn.n_s=40&seed=7&teacher=1";
+    if (restored !== expected) fail(`the shared link became ${JSON.stringify(restored)}, expected ${JSON.stringify(expected)}`);
+    const title = await page.title();
+    if (!title.includes("Learner")) fail(`the page title is ${JSON.stringify(title)}, expected it to name the Learner panel`);
+    if (!warned("learn.gamma=2 ignored")) fail("no note about the out-of-range gamma");
+    checkNoErrors("on a shared link");
+
+    // 7. A phone-sized viewport: the lab still starts and draws its controls
+    // folded above the content (looked at in the screenshot).
+    await page.setViewportSize({ width: 390, height: 844 });
+    await settle();
+    await page.screenshot({ path: join(OUT, "06-phone-learner.png") });
+    await page.goto(`${base}index.html#policies?`);
+    await waitForStart(6);
+    await page.waitForTimeout(3000);
+    await page.screenshot({ path: join(OUT, "07-phone-policies.png") });
+    checkNoErrors("at phone size");
+    await page.setViewportSize(VIEWPORT);
 
     const wasm = statSync(join(DIST, readdirWasm(DIST))).size;
     console.log(`browser: ${args.includes("--disable-gpu") ? "WebGL2 (SwiftShader)" : "WebGPU try (SwiftShader)"}`);
