@@ -36,5 +36,6 @@ pub mod learn;
 pub mod policy;
 pub mod quadratic;
 pub mod system;
+pub mod table;
 pub mod task;
 pub mod value;

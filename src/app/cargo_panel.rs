@@ -13,6 +13,7 @@
 use super::cargo_plots::fig6_ui;
 use super::cargo_runs::{CargoRuns, PlanState, ThetaOrigin, ThetaPlan, BORROWED_FROM};
 use super::cargo_scene::cargo_scene_ui;
+use super::export::{png_button_ui, table_buttons_ui};
 use super::fields::{f64_field_ui, refusal_ui, u64_field_ui};
 use super::frame_stats::WORK_BUDGET;
 use super::learned_theta::{LearnedTheta, SharedTheta};
@@ -20,6 +21,8 @@ use super::palette::{policy_color, policy_label_ui};
 use super::scene3d::OrbitCamera;
 use super::{Nav, Panel, RunCommand};
 use crate::policy::PolicyKind;
+use crate::system::cargo::{INPUT_NAMES, STATE_NAMES};
+use crate::table::{number, trajectory_table, Table};
 use serde::{Deserialize, Serialize};
 
 /// The label of the playback time: `"t = 1.23 s of 9.61 s"` (tests read it).
@@ -404,7 +407,7 @@ impl Panel for CargoPanel {
             Self::warnings_ui(ui, runs);
         }
         let plots_h = 170.0;
-        let table_h = 24.0 * (self.settings.policies.len() as f32 + 2.0);
+        let table_h = 24.0 * (self.settings.policies.len() as f32 + 3.0);
         let scene_h = (ui.available_height() - plots_h - table_h - 40.0).max(220.0);
         let (rect, response) = ui.allocate_exact_size(
             egui::vec2(ui.available_width(), scene_h),
@@ -434,7 +437,20 @@ impl Panel for CargoPanel {
         );
         if let Some(runs) = &self.runs {
             metrics_table_ui(ui, runs);
-            fig6_ui(ui, runs, self.t_s, plots_h);
+            let plots = ui
+                .scope(|ui| fig6_ui(ui, runs, self.t_s, plots_h))
+                .response
+                .rect;
+            ui.horizontal_wrapped(|ui| {
+                ui.weak("Export: trajectories");
+                table_buttons_ui(ui, "cargo-trajectories", || trajectories_table(runs));
+                ui.weak("metrics");
+                table_buttons_ui(ui, "cargo-metrics", || metrics_table(runs));
+                ui.weak("3-D view");
+                png_button_ui(ui, "cargo-3d-view", rect);
+                ui.weak("Fig. 6 plots");
+                png_button_ui(ui, "cargo-fig6", plots);
+            });
         }
     }
 
@@ -470,6 +486,59 @@ impl Panel for CargoPanel {
         }
         true
     }
+}
+
+/// Every planned trajectory, one after another, with a policy column first.
+fn trajectories_table(runs: &CargoRuns) -> Table {
+    let mut out: Option<Table> = None;
+    for run in &runs.runs {
+        let Some(trajectory) = run.trajectory() else {
+            continue;
+        };
+        let part = trajectory_table(trajectory, &STATE_NAMES, &INPUT_NAMES);
+        let out = out.get_or_insert_with(|| {
+            let mut columns = vec!["policy".to_owned()];
+            columns.extend(part.columns.iter().cloned());
+            Table::new(&columns)
+        });
+        for row in part.rows {
+            let mut cells = vec![run.kind.label().into()];
+            cells.extend(row);
+            out.push(cells);
+        }
+    }
+    out.unwrap_or_else(|| Table::new(&["policy"]))
+}
+
+/// Table 3's metrics of the plans done, in the units shown on screen.
+fn metrics_table(runs: &CargoRuns) -> Table {
+    let mut table = Table::new(&[
+        "policy",
+        "theta_viable",
+        "completed",
+        "diverged",
+        "t_s",
+        "final_p_cm",
+        "final_eta_deg",
+        "max_eta_deg",
+        "planning_ms",
+    ]);
+    for run in &runs.runs {
+        if let PlanState::Done { metrics: m, .. } = &run.state {
+            table.push(vec![
+                run.kind.label().into(),
+                run.viable.into(),
+                m.completed.into(),
+                m.diverged.into(),
+                number(m.t_s),
+                number(100.0 * m.final_p_m),
+                number(m.final_eta_rad.to_degrees()),
+                number(m.max_eta_rad.to_degrees()),
+                number(1e3 * run.plan_s),
+            ]);
+        }
+    }
+    table
 }
 
 /// Table 3's metrics for the runs shown (one trajectory per policy, not the

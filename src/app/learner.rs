@@ -9,6 +9,7 @@
 //! within a per-frame time budget ([`TimedLearner`]), so the browser stays
 //! smooth even when one Discrete or HOOT iteration takes many frames.
 
+use super::export::{png_button_ui, table_buttons_ui};
 use super::fields::refusal_ui;
 use super::frame_stats::WORK_BUDGET;
 use super::learned_theta::{LearnedTheta, SharedTheta};
@@ -17,6 +18,7 @@ use super::learner_plots::{learning_curve_ui, theta_plot_ui};
 use super::timed_learner::TimedLearner;
 use super::{Nav, Panel, RunCommand};
 use crate::learn::{LearnStatus, Learner};
+use crate::table::{number, Table};
 use crate::task::cargo::CargoTask;
 use crate::task::Task;
 
@@ -205,6 +207,32 @@ impl LearnerPanel {
     }
 }
 
+/// The learning curve as a table: per iteration, the mean new estimate
+/// `v_s` (Fig. 5b) and the fit residual (RMS).
+pub fn curve_table(curve: &[f64], residuals: &[f64]) -> Table {
+    let mut table = Table::new(&["iteration", "mean_v_s", "fit_residual_rms"]);
+    for (i, v) in curve.iter().enumerate() {
+        let residual = residuals
+            .get(i)
+            .map_or(serde_json::Value::Null, |&r| number(r));
+        table.push(vec![(i + 1).into(), number(*v), residual]);
+    }
+    table
+}
+
+/// theta after every iteration (row 0: theta_0 = 0), one column per feature.
+pub fn theta_table<S: AsRef<str>>(history: &[Vec<f64>], names: &[S]) -> Table {
+    let mut columns = vec!["iteration".to_owned()];
+    columns.extend(names.iter().map(|n| format!("theta {}", n.as_ref())));
+    let mut table = Table::new(&columns);
+    for (i, theta) in history.iter().enumerate() {
+        let mut row = vec![i.into()];
+        row.extend(theta.iter().map(|&t| number(t)));
+        table.push(row);
+    }
+    table
+}
+
 /// The verdict of Theorem 3.2 (Sec. 3.4: "when the learning fails to
 /// succeed, the controller is not viable"), large.
 pub fn verdict_ui(ui: &mut egui::Ui, learner: &Learner<CargoTask>) {
@@ -314,15 +342,28 @@ impl Panel for LearnerPanel {
         });
         ui.separator();
         let log = self.settings.log_scale;
-        let height = ((ui.available_height() - 30.0) / 2.0).max(140.0);
-        learning_curve_ui(ui, learner.curve(), &self.residuals, log, height);
-        theta_plot_ui(
-            ui,
-            learner.theta_history(),
-            &learner.task().basis().names(),
-            log,
-            height,
-        );
+        let height = ((ui.available_height() - 70.0) / 2.0).max(140.0);
+        let names = learner.task().basis().names();
+        let curve_rect = ui
+            .scope(|ui| learning_curve_ui(ui, learner.curve(), &self.residuals, log, height))
+            .response
+            .rect;
+        ui.horizontal(|ui| {
+            ui.weak("Export the learning curve:");
+            table_buttons_ui(ui, "learning-curve", || {
+                curve_table(learner.curve(), &self.residuals)
+            });
+            png_button_ui(ui, "learning-curve", curve_rect);
+        });
+        let theta_rect = ui
+            .scope(|ui| theta_plot_ui(ui, learner.theta_history(), &names, log, height))
+            .response
+            .rect;
+        ui.horizontal(|ui| {
+            ui.weak("Export θ over iterations:");
+            table_buttons_ui(ui, "theta", || theta_table(learner.theta_history(), &names));
+            png_button_ui(ui, "theta", theta_rect);
+        });
     }
 
     fn save_settings(&self) -> Option<serde_json::Value> {

@@ -46,6 +46,7 @@ mod cargo_panel;
 mod cargo_plots;
 mod cargo_runs;
 mod cargo_scene;
+pub mod export;
 mod fields;
 mod fig2_view;
 mod fig3_job;

@@ -5,6 +5,7 @@
 //! the ellipse's eccentricity and axis angle; a Fig. 2 view of the hovered
 //! or clicked quadratic; and Table 2 beside the paper's.
 
+use super::export::{png_button_ui, table_buttons_ui};
 use super::fig2_view::Fig2Data;
 use super::fig3_job::Fig3Job;
 use super::frame_stats::WORK_BUDGET;
@@ -15,6 +16,7 @@ use super::{Nav, Panel};
 use crate::experiment::fig3::{Fig3, Fig3Axes, Fig3Cell, FIG3_POLICIES};
 use crate::experiment::table2::{table2, Table2Row};
 use crate::policy::InputBox;
+use crate::table::{number, Table};
 use egui::{TextureHandle, TextureOptions, Vec2};
 use web_time::Duration;
 
@@ -246,6 +248,23 @@ impl PoliciesPanel {
         }
     }
 
+    /// Export buttons: the grid and Table 2 as CSV or JSON, the maps as PNG.
+    fn export_ui(&self, ui: &mut egui::Ui, maps: egui::Rect) {
+        let Some(shown) = &self.shown else {
+            return;
+        };
+        ui.horizontal_wrapped(|ui| {
+            ui.weak("Export: the grid");
+            table_buttons_ui(ui, "fig3-grid", || shown.grid.table());
+            ui.weak("the maps");
+            png_button_ui(ui, "fig3-maps", maps);
+            if let Some(rows) = &shown.table2 {
+                ui.weak("Table 2");
+                table_buttons_ui(ui, "table2", || table2_table(rows));
+            }
+        });
+    }
+
     /// The Fig. 2 view of the hovered or pinned cell, its numbers and Table 2.
     fn details_ui(&mut self, ui: &mut egui::Ui) {
         let at = self.fig2_cell();
@@ -299,6 +318,21 @@ impl PoliciesPanel {
             });
         });
     }
+}
+
+/// Table 2 (ours, over the grid shown) as a table.
+fn table2_table(rows: &[Table2Row; 3]) -> Table {
+    let mut table = Table::new(&["policy", "min_dq", "max_dq", "min_du", "max_du"]);
+    for row in rows {
+        table.push(vec![
+            row.policy.label().into(),
+            number(row.min_dq),
+            number(row.max_dq),
+            number(row.min_du),
+            number(row.max_du),
+        ]);
+    }
+    table
 }
 
 /// The tooltip of a hovered cell: where it is, its eccentricity and the
@@ -357,7 +391,8 @@ impl Panel for PoliciesPanel {
             .show(ui, |ui| {
                 ui.heading("Fig. 3: how close each axial policy comes to the optimum");
                 self.status_ui(ui);
-                self.maps_ui(ui);
+                let maps = ui.scope(|ui| self.maps_ui(ui)).response.rect;
+                self.export_ui(ui, maps);
                 ui.separator();
                 self.details_ui(ui);
             });

@@ -4,10 +4,12 @@
 //! quadratics, with each decision's sample count. The axial policies' sample
 //! counts grow linearly in d_u; the grids' exponentially.
 
+use super::export::{png_button_ui, table_buttons_ui};
 use super::fig4_job::{Fig4Job, Fig4Plan, Measurement, Status};
 use super::palette::{policy_color, policy_label_ui, policy_marker};
 use super::{Nav, Panel, RunCommand};
 use crate::policy::PolicyKind;
+use crate::table::{number, Table};
 use egui_plot::{GridInput, GridMark, Legend, Line, Plot, PlotPoints, Points};
 use serde::{Deserialize, Serialize};
 use web_time::Duration;
@@ -190,6 +192,35 @@ impl ScalingPanel {
     }
 }
 
+/// The measurements as a table: per policy and d_u, the samples per
+/// decision, the time per decision (s; empty until measured) and why a
+/// point was skipped.
+fn measurements_table(measurements: &[Measurement]) -> Table {
+    let mut table = Table::new(&[
+        "policy",
+        "d_u",
+        "samples_per_decision",
+        "time_per_decision_s",
+        "decisions_timed",
+        "skipped_because",
+    ]);
+    for m in measurements {
+        let skipped = match &m.status {
+            Status::Skipped(why) => why.clone().into(),
+            _ => serde_json::Value::Null,
+        };
+        table.push(vec![
+            m.kind.label().into(),
+            m.d_u.into(),
+            m.samples.into(),
+            m.time_s().map_or(serde_json::Value::Null, number),
+            m.decisions.into(),
+            skipped,
+        ]);
+    }
+    table
+}
+
 /// Grid marks at every power of ten of the plotted `log10(time)`.
 fn decades(input: GridInput) -> Vec<GridMark> {
     let (lo, hi) = input.bounds;
@@ -331,7 +362,14 @@ impl Panel for ScalingPanel {
                 ui.label(format!(
                     "Measured {done} of {all} points ({state}), in this app on this machine."
                 ));
-                self.plot_ui(ui, job);
+                let plot = ui.scope(|ui| self.plot_ui(ui, job)).response.rect;
+                ui.horizontal(|ui| {
+                    ui.weak("Export the measurements:");
+                    table_buttons_ui(ui, "fig4-scaling", || {
+                        measurements_table(job.measurements())
+                    });
+                    png_button_ui(ui, "fig4-plot", plot);
+                });
                 ui.label(
                     "The axial policies (Manhattan, Axial Sum, Convex Sum) sample Q about three \
                  times per axis: their sample counts grow linearly in d_u. Discrete samples a \

@@ -404,11 +404,16 @@ impl LabApp {
             self.help_open = !self.help_open;
         }
         let now = ui.input(|i| i.time);
+        if let Some((at, message)) = super::export::status(ui.ctx()) {
+            if now - at < super::export::STATUS_SHOWN_S {
+                // Gone at the first frame after STATUS_SHOWN_S (no repaint
+                // is asked for, so an idle lab stays idle).
+                ui.weak(message);
+            }
+        }
         if let Some((at, link)) = &self.copied {
             if now - at < COPIED_SHOWN_S {
                 ui.weak("Link copied").on_hover_text(link.as_str());
-                ui.ctx()
-                    .request_repaint_after(web_time::Duration::from_millis(500));
             }
         }
     }

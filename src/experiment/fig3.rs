@@ -236,6 +236,40 @@ impl Fig3 {
     pub fn cell(&self, ix: usize, iy: usize) -> Option<&Fig3Cell> {
         self.cells.get(iy * self.params.x.steps + ix)?.as_ref()
     }
+
+    /// The grid as a table (`cafvi fig3`'s fig3.csv, the Policies panel's
+    /// export): one row per grid point, y outer; the y value (rad), the x
+    /// value, the eccentricity and the gain ratios of [`FIG3_POLICIES`]
+    /// (eq. 13-15), empty where a cell is not elliptic or u* = 0.
+    pub fn table(&self) -> crate::table::Table {
+        use crate::table::number;
+        let p = &self.params;
+        let (x_name, y_name) = match p.axes {
+            Fig3Axes::CoefficientRotation => ("c", "alpha_rad"),
+            Fig3Axes::EccentricityRotation => ("eccentricity", "angle_rad"),
+        };
+        let mut table = crate::table::Table::new(&[
+            y_name,
+            x_name,
+            "eccentricity",
+            "manhattan",
+            "axial_sum",
+            "convex_sum",
+        ]);
+        let opt = |v: Option<f64>| v.map_or(serde_json::Value::Null, number);
+        for iy in 0..p.y.steps {
+            for ix in 0..p.x.steps {
+                let cell = self.cell(ix, iy);
+                let mut row = vec![number(p.y.value(iy)), number(p.x.value(ix))];
+                row.push(opt(cell.map(|c| c.eccentricity)));
+                for k in 0..FIG3_POLICIES.len() {
+                    row.push(opt(cell.and_then(|c| c.outcomes[k].gain_ratio)));
+                }
+                table.push(row);
+            }
+        }
+        table
+    }
 }
 
 /// The cells of one row (fixed `iy`) of the grid, left to right.

@@ -421,23 +421,9 @@ pub(crate) fn write_trajectory_csv(
     names: &[&str],
     inputs: usize,
 ) -> Result<(), CliError> {
-    let mut text = String::from("t");
-    for name in names {
-        text.push(',');
-        text.push_str(name);
-    }
-    text.push('\n');
-    for row in &trajectory.rows {
-        text.push_str(&format!("{}", row.t_s));
-        for v in &row.x {
-            text.push_str(&format!(",{v}"));
-        }
-        match &row.u {
-            Some(u) => u.iter().for_each(|v| text.push_str(&format!(",{v}"))),
-            None => text.push_str(&",".repeat(inputs)),
-        }
-        text.push('\n');
-    }
+    // The same table the lab's Cargo panel exports.
+    let (states, input_names) = names.split_at(names.len().saturating_sub(inputs));
+    let text = cafvi_lab::table::trajectory_table(trajectory, states, input_names).to_csv();
     std::fs::File::create(path)
         .and_then(|mut f| f.write_all(text.as_bytes()))
         .map_err(|e| CliError::Run(format!("cannot write {}: {e}", path.display())))

@@ -202,12 +202,8 @@ pub fn fig3(args: Fig3Args) -> Result<(), CliError> {
     let grid = compute_grid(&params)?;
     let out = &args.out;
     std::fs::create_dir_all(out).map_err(|e| CliError::Run(format!("{}: {e}", out.display())))?;
-    let (x_name, y_name) = match axes {
-        Fig3Axes::CoefficientRotation => ("c", "alpha_rad"),
-        Fig3Axes::EccentricityRotation => ("eccentricity", "angle_rad"),
-    };
-    // CSV: one row per grid point, y outer.
-    let mut csv = format!("{y_name},{x_name},eccentricity,manhattan,axial_sum,convex_sum\n");
+    // CSV: one row per grid point, y outer (the same table the lab exports).
+    let csv = grid.table().to_csv();
     let (nx, ny) = (params.x.steps, params.y.steps);
     let mut columns: [Vec<Option<f64>>; 4] = std::array::from_fn(|_| Vec::with_capacity(nx * ny));
     for iy in 0..ny {
@@ -219,16 +215,6 @@ pub fn fig3(args: Fig3Args) -> Result<(), CliError> {
                 cell.and_then(|c| c.outcomes[1].gain_ratio),
                 cell.and_then(|c| c.outcomes[2].gain_ratio),
             ];
-            let field = |v: Option<f64>| v.map(|x| format!("{x}")).unwrap_or_default();
-            csv.push_str(&format!(
-                "{},{},{},{},{},{}\n",
-                params.y.value(iy),
-                params.x.value(ix),
-                field(values[0]),
-                field(values[1]),
-                field(values[2]),
-                field(values[3])
-            ));
             for (column, v) in columns.iter_mut().zip(values) {
                 column.push(v);
             }
