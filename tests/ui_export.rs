@@ -103,3 +103,78 @@ fn the_fig3_grid_exports_one_row_per_cell() {
     let table2 = read("cafvi-table2.csv");
     assert_eq!(table2.lines().count(), 4, "{table2}");
 }
+
+/// A dropped file, as egui's integrations hand it over.
+#[derive(Debug)]
+struct Dropped {
+    path: PathBuf,
+}
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &std::path::Path {
+        &self.path
+    }
+
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        std::fs::read(&self.path).map_err(|e| e.to_string())
+    }
+}
+
+fn drop_file(harness: &mut Harness<'_, LabApp>, name: &str, bytes: &[u8]) {
+    let path = export_dir().join(name);
+    std::fs::write(&path, bytes).unwrap();
+    harness
+        .input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(Dropped { path }));
+    harness.run_steps(3);
+}
+
+#[test]
+fn a_saved_settings_file_dropped_back_restores_them_and_bad_files_are_refused() {
+    let mut harness = open("#cargo?seed=5&speed=3.0&policies=convex-sum");
+    harness.get_by_label("Help (F1)").click();
+    harness.run_steps(2);
+    harness.get_by_label("Save settings (JSON)").click();
+    harness.run_steps(2);
+    let saved = read("cafvi-cargo-settings.json");
+    harness.get_by_label("Reset to paper defaults").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().url_hash(), "#cargo?");
+    // From another panel: the file names its panel.
+    harness.key_press(Key::Num1);
+    harness.run_steps(2);
+    drop_file(&mut harness, "settings-back.json", saved.as_bytes());
+    assert_eq!(
+        harness.state().url_hash(),
+        "#cargo?policies=convex-sum&seed=5&speed=3.0"
+    );
+    harness.get_by_label_contains("Imported settings-back.json");
+
+    // A settings object alone is for the panel shown; bad fields are noted.
+    drop_file(&mut harness, "partial.json", br#"{"seed": 8, "speed": 99}"#);
+    assert_eq!(harness.state().url_hash(), "#cargo?seed=8");
+    harness.get_by_label_contains("speed=99 ignored");
+
+    drop_file(&mut harness, "broken.json", b"{ not json");
+    harness.get_by_label_contains("broken.json not imported: not JSON");
+    let big = vec![b' '; cafvi_lab::app::import::MAX_IMPORT_BYTES + 10];
+    drop_file(&mut harness, "big.json", &big);
+    harness.get_by_label_contains("big.json not imported");
+    harness.get_by_label_contains("more than the 1000000 bytes");
+}
+
+#[test]
+fn a_dropped_theta_is_planned_with_in_the_cargo_panel() {
+    let mut harness = open("#paper");
+    let theta = br#"{"task": "cargo", "policy": "convex-sum", "seed": 4,
+                     "theta": [-6.0, -0.1, -16.0, -0.05], "iterations": 9}"#;
+    drop_file(&mut harness, "theta.json", theta);
+    assert_eq!(harness.state().active_panel().map(|p| p.id), Some("cargo"));
+    harness.get_by_label_contains("Planning with the imported θ");
+    assert!(harness.state().url_hash().contains("source=learner-panel"));
+    drop_file(&mut harness, "short.json", br#"{"theta": [-1, -2]}"#);
+    harness.get_by_label_contains("theta has 2 components");
+    drop_file(&mut harness, "nan.json", br#"{"theta": [-1, -2, "x", -4]}"#);
+    harness.get_by_label_contains("not a list of finite numbers");
+}

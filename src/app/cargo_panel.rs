@@ -472,6 +472,26 @@ impl Panel for CargoPanel {
         self.settings.problem()
     }
 
+    fn import_theta(&mut self, file: &serde_json::Value) -> Option<Result<String, String>> {
+        Some(imported_theta(file).map(|learned| {
+            let text = format!(
+                "Planning with the imported θ = {:?} ({}, seed {}, {}) in place of the \
+                 Learner panel's, until the Learner panel hands over a new one.",
+                learned.theta,
+                learned.policy.label(),
+                learned.seed,
+                if learned.viable {
+                    "viable"
+                } else {
+                    "NOT viable"
+                }
+            );
+            self.shared.borrow_mut().learned = Some(learned);
+            self.settings.source = ThetaSource::LearnerPanel;
+            text
+        }))
+    }
+
     fn run_command(&mut self, command: RunCommand) -> bool {
         match command {
             RunCommand::PauseResume => self.play_pause(),
@@ -486,6 +506,53 @@ impl Panel for CargoPanel {
         }
         true
     }
+}
+
+/// A learned theta from a file as `cafvi learn --json` writes it: `theta`
+/// (four finite numbers, the basis order of the cargo task), and optionally
+/// `policy`, `seed`, `iterations` and `status`. Viability is judged from
+/// theta itself (Theorem 3.2), not taken from the file; the task is the
+/// lab's default (the file does not give one).
+pub fn imported_theta(file: &serde_json::Value) -> Result<LearnedTheta, String> {
+    let theta: Vec<f64> = file
+        .get("theta")
+        .and_then(serde_json::Value::as_array)
+        .ok_or("theta is not a list of numbers")?
+        .iter()
+        .map(|v| v.as_f64().filter(|x| x.is_finite()))
+        .collect::<Option<_>>()
+        .ok_or("theta is not a list of finite numbers")?;
+    if theta.len() != 4 {
+        return Err(format!(
+            "theta has {} components; the cargo task's has 4 (|p|², |v|², |η|², |dη/dt|²)",
+            theta.len()
+        ));
+    }
+    let policy = match file.get("policy") {
+        None => PolicyKind::ConvexSum,
+        Some(p) => serde_json::from_value(p.clone()).map_err(|_| format!("unknown policy {p}"))?,
+    };
+    let diverged = file.get("status").and_then(serde_json::Value::as_str) == Some("diverged");
+    let status = if diverged {
+        crate::learn::LearnStatus::Diverged("the imported run diverged".to_owned())
+    } else {
+        crate::learn::LearnStatus::Converged
+    };
+    Ok(LearnedTheta {
+        viable: !diverged && theta.iter().all(|t| *t < 0.0),
+        theta,
+        policy,
+        seed: file
+            .get("seed")
+            .and_then(serde_json::Value::as_u64)
+            .unwrap_or(0),
+        iteration: file
+            .get("iterations")
+            .and_then(serde_json::Value::as_u64)
+            .map_or(0, |n| n as usize),
+        status,
+        task: crate::task::cargo::CargoTaskParams::default(),
+    })
 }
 
 /// Every planned trajectory, one after another, with a policy column first.

@@ -53,6 +53,7 @@ mod fig3_job;
 mod fig4_job;
 mod frame_stats;
 pub mod heatmap;
+pub mod import;
 mod keys;
 pub mod learned_theta;
 mod learner;

@@ -115,6 +115,14 @@ pub trait Panel {
         .1
     }
 
+    /// A learned theta dropped onto the lab (`cafvi learn --json`'s output),
+    /// for a panel that plans with one. `None`: not for this panel (the
+    /// default); else what was done with it, or why it was refused.
+    fn import_theta(&mut self, file: &serde_json::Value) -> Option<Result<String, String>> {
+        let _ = file;
+        None
+    }
+
     /// Back to the paper's defaults ("Reset to paper defaults"). Returns
     /// whether the panel has defaults to go back to.
     fn reset_settings(&mut self) -> bool {

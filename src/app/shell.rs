@@ -4,6 +4,7 @@
 //! [`super::url_state`]).
 
 use super::frame_stats::FrameStats;
+use super::import::{parse_import, settings_file, Imported, Imports, ReadFile, MAX_IMPORT_BYTES};
 use super::keys::{pressed, KeyAction, KEY_HELP};
 use super::notes::Notes;
 use super::panel::RunCommand;
@@ -58,6 +59,8 @@ pub struct LabApp {
     /// Whether the controls show, on a narrow window (they stack above the
     /// content there).
     narrow_controls_open: bool,
+    /// Files dropped onto the lab, being read.
+    imports: Imports,
     /// The URL hash as last seen or written, on the web.
     #[cfg(target_arch = "wasm32")]
     seen_hash: Option<String>,
@@ -147,6 +150,7 @@ impl LabApp {
             help_open: false,
             copied: None,
             narrow_controls_open: false,
+            imports: Imports::default(),
             #[cfg(target_arch = "wasm32")]
             seen_hash: None,
             origin: Instant::now(),
@@ -342,6 +346,84 @@ impl LabApp {
         }
     }
 
+    /// Loads the files dropped onto the lab and says, in a note, what each did.
+    fn handle_drops(&mut self, ctx: &egui::Context) {
+        for file in self.imports.collect(ctx) {
+            self.import(file);
+        }
+    }
+
+    /// Loads one dropped file: settings for their panel (or the panel
+    /// shown), applied field by field, or a learned theta for the panel
+    /// that plans with one.
+    pub fn import(&mut self, (name, bytes): ReadFile) {
+        let parsed = bytes.and_then(|bytes| parse_import(&bytes));
+        let outcome = match parsed {
+            Err(reason) => Err(reason),
+            Ok(Imported::Theta(file)) => self
+                .panels
+                .iter_mut()
+                .enumerate()
+                .find_map(|(index, panel)| Some((index, panel.import_theta(&file)?)))
+                .map_or(
+                    Err("no panel plans with a learned theta".to_owned()),
+                    |(index, done)| {
+                        self.active = index;
+                        done
+                    },
+                ),
+            Ok(Imported::Settings { panel, settings }) => self.import_settings(panel, &settings),
+        };
+        match outcome {
+            Ok(done) => self.notes.push(format!("Imported {name}: {done}")),
+            Err(reason) => self.notes.push(format!("{name} not imported: {reason}.")),
+        }
+    }
+
+    fn import_settings(
+        &mut self,
+        panel: Option<String>,
+        settings: &serde_json::Value,
+    ) -> Result<String, String> {
+        if let Some(id) = panel {
+            let ids: Vec<&str> = self.infos.iter().map(|info| info.id).collect();
+            match route_from_hash(&id, &ids) {
+                Route::Panel(index) => self.select(index),
+                _ => return Err(format!("the file is for a panel \"{id}\" this lab has not")),
+            }
+        }
+        let panel = self.panels.get_mut(self.active).ok_or("no panel")?;
+        if panel.default_settings().is_none() {
+            return Err(format!("the {} panel has no settings", panel.name()));
+        }
+        // Every leaf, applied as a URL's parameters are: field by field.
+        let pairs = super::url_state::settings_pairs(settings, &serde_json::Value::Null);
+        let skipped = panel.apply_url_state(&pairs);
+        let name = panel.name();
+        let done = format!(
+            "the {name} panel's settings ({} of {} fields used)",
+            pairs.len() - skipped.len(),
+            pairs.len()
+        );
+        for note in skipped {
+            self.notes.push(note);
+        }
+        Ok(done)
+    }
+
+    /// Saves the shown panel's settings as a JSON file that dropping onto
+    /// the lab loads again.
+    fn save_settings_file(&self, ctx: &egui::Context) {
+        let Some(panel) = self.panels.get(self.active) else {
+            return;
+        };
+        let settings = panel.save_settings().unwrap_or(serde_json::Value::Null);
+        let text =
+            serde_json::to_string_pretty(&settings_file(panel.id(), settings)).unwrap_or_default();
+        let file = super::export::file_name(&format!("{}-settings", panel.id()), "json");
+        super::export::save(ctx, &file, "application/json", text.into_bytes());
+    }
+
     /// Copies the link to the view shown to the clipboard.
     fn copy_link(&mut self, ctx: &egui::Context) {
         let link = self.share_link();
@@ -456,6 +538,17 @@ impl LabApp {
                 );
                 ui.checkbox(&mut self.teacher, "Teacher mode: hide advanced controls")
                     .on_hover_text("the URL flag teacher=1");
+                ui.separator();
+                ui.horizontal(|ui| {
+                    if ui.button("Save settings (JSON)").clicked() {
+                        self.save_settings_file(ui.ctx());
+                    }
+                    ui.label(format!(
+                        "Drop such a file, or a learned theta (cafvi learn --json), onto the \
+                         lab to load it (at most {} kB).",
+                        MAX_IMPORT_BYTES / 1000
+                    ));
+                });
             });
         if let (Some(command), Some(panel)) = (run, self.panels.get_mut(self.active)) {
             panel.run_command(command);
@@ -547,6 +640,7 @@ impl eframe::App for LabApp {
         #[cfg(target_arch = "wasm32")]
         self.sync_url_hash(ctx.input(|i| i.time));
         self.handle_keys(ctx);
+        self.handle_drops(ctx);
         teacher::set(ctx, self.teacher);
         if self.applied_theme != Some(self.theme) {
             self.theme.apply(ctx);
