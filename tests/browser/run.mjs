@@ -263,7 +263,8 @@ async function main() {
     await page.setViewportSize({ width: 390, height: 844 });
     await settle();
     await page.screenshot({ path: join(OUT, "06-phone-learner.png") });
-    await page.goto(`${base}index.html#policies?`);
+    // (Another path than the last page, so that the browser loads it anew.)
+    await page.goto(`${base}#policies?`);
     await waitForStart(6);
     await page.waitForTimeout(3000);
     await page.screenshot({ path: join(OUT, "07-phone-policies.png") });
