@@ -143,6 +143,27 @@ fn learns_plans_plays_relearns_and_refuses_zero_vehicles() {
         labels(&harness)
     );
     assert!(has_label_starting(&harness, "Learning with Convex Sum"));
+    step_until(&mut harness, "Learned in", Duration::from_secs(240));
+    assert!(
+        has_label_starting(&harness, "Skipped: Discrete takes"),
+        "{:?}",
+        labels(&harness)
+    );
+    assert!(has_label_starting(&harness, "Skipped: HOOT takes"));
+    if let Ok(path) = std::env::var("RENDEZVOUS_PNG") {
+        step_until(
+            &mut harness,
+            "Convex Sum: met after",
+            Duration::from_secs(120),
+        );
+        for _ in 0..600 {
+            harness.step();
+        }
+        let image = harness.render().expect("a rendered frame");
+        image
+            .save(path.replace(".png", "_n2.png"))
+            .expect("the screenshot is written");
+    }
     // N = 0 is refused with the core's reason, no panic.
     nudge_slider(&mut harness, "aerial vehicles N", -2);
     assert!(
