@@ -188,3 +188,24 @@ fn learning_under_small_noise_stays_viable_on_the_cargo_defaults() {
     let metrics = CargoMetrics::of(&trajectory);
     assert!(!metrics.diverged, "{kind}: {metrics:?}");
 }
+
+#[test]
+fn a_rollout_resumed_from_its_own_prefix_repeats_the_rest() {
+    let p = quick();
+    let theta = cargo::learn(&p, PolicyKind::ConvexSum, 2).unwrap().theta;
+    let full = cargo::plan(&p, PolicyKind::ConvexSum, &theta, p.start_state(2), 2).unwrap();
+    let mut rollout = Rollout::new(
+        p.task().unwrap(),
+        p.policy(PolicyKind::ConvexSum),
+        theta,
+        p.start_state(2),
+        p.rollout.clone(),
+        2,
+    )
+    .unwrap();
+    rollout.resume_from(&full, 100).unwrap();
+    assert_eq!(rollout.trajectory().rows.len(), 100);
+    let resumed = rollout.run();
+    assert_eq!(resumed.rows, full.rows);
+    assert_eq!(resumed.end, full.end);
+}

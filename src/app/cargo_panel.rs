@@ -11,7 +11,9 @@
 //! without saying so).
 
 use super::cargo_plots::fig6_ui;
-use super::cargo_runs::{CargoRuns, PlanState, ThetaOrigin, ThetaPlan, BORROWED_FROM};
+use super::cargo_runs::{
+    CargoRuns, LiveDisturbance, PlanState, ThetaOrigin, ThetaPlan, BORROWED_FROM,
+};
 use super::cargo_scene::cargo_scene_ui;
 use super::export::{png_button_ui, table_buttons_ui};
 use super::fields::{f64_field_ui, refusal_ui, u64_field_ui};
@@ -56,6 +58,8 @@ pub struct CargoSettings {
     pub speed: f64,
     /// The 3-D view's camera.
     pub camera: OrbitCamera,
+    /// Beyond the paper: noise and plant disturbances, applied live.
+    pub disturbance: LiveDisturbance,
 }
 
 impl Default for CargoSettings {
@@ -67,6 +71,7 @@ impl Default for CargoSettings {
             seed: 1,
             speed: 1.0,
             camera: OrbitCamera::default(),
+            disturbance: LiveDisturbance::default(),
         }
     }
 }
@@ -116,6 +121,8 @@ pub struct CargoPanel {
     error: Option<String>,
     t_s: f64,
     playing: bool,
+    /// Why the disturbance settings were refused (shown until fixed).
+    disturbance_error: Option<String>,
 }
 
 impl CargoPanel {
@@ -129,6 +136,21 @@ impl CargoPanel {
             error: None,
             t_s: 0.0,
             playing: false,
+            disturbance_error: None,
+        }
+    }
+
+    /// Flies the plans under the disturbance settings from the playback
+    /// time on; a refusal is kept for display and changes nothing.
+    fn apply_disturbance(&mut self) {
+        let Some(runs) = &mut self.runs else {
+            return;
+        };
+        self.disturbance_error = runs
+            .set_disturbance(&self.settings.disturbance, self.t_s)
+            .err();
+        if self.disturbance_error.is_none() && !runs.is_finished() {
+            self.playing = true;
         }
     }
 
@@ -180,6 +202,7 @@ impl CargoPanel {
                 self.runs = Some(runs);
                 self.error = None;
                 self.playing = true;
+                self.apply_disturbance();
             }
             Err(reason) => {
                 self.runs = None;
@@ -316,6 +339,11 @@ impl CargoPanel {
             }
         }
         ui.separator();
+        if disturbance_ui(ui, &mut s.disturbance) {
+            self.apply_disturbance();
+        }
+        ui.separator();
+        let s = &mut self.settings;
         ui.heading("Playback");
         ui.add(
             egui::Slider::new(&mut s.speed, 0.1..=10.0)
@@ -398,6 +426,13 @@ impl Panel for CargoPanel {
         ui.heading("Swing-free cargo delivery (Sec. 4.2)");
         if let Some(reason) = &self.error {
             refusal_ui(ui, reason);
+        }
+        if let Some(reason) = &self.disturbance_error {
+            refusal_ui(ui, &format!("disturbances not applied: {reason}"));
+        } else if !self.settings.disturbance.is_none() {
+            ui.small(
+                "beyond the paper: flown under the disturbances set on the left (from the time they were set)",
+            );
         }
         self.playback_ui(ui);
         if let Some(runs) = &self.runs {
@@ -606,6 +641,57 @@ fn metrics_table(runs: &CargoRuns) -> Table {
         }
     }
     table
+}
+
+/// The live disturbance sliders (beyond the paper); true when one changed.
+fn disturbance_ui(ui: &mut egui::Ui, d: &mut LiveDisturbance) -> bool {
+    ui.heading("Disturbances");
+    ui.small(
+        "beyond the paper: applied from the playback time on, while the animation plays;          θ stays the one learned on the noiseless 0.62 m model",
+    );
+    let mut changed = false;
+    changed |= ui
+        .add(
+            egui::Slider::new(&mut d.process_noise, 0.0..=0.01)
+                .logarithmic(true)
+                .smallest_positive(1e-5)
+                .text("process noise sd"),
+        )
+        .on_hover_text("Gaussian, per state component and 50 Hz step (m, m/s, rad, rad/s)")
+        .changed();
+    changed |= ui
+        .add(egui::Slider::new(&mut d.gust_m_s2, 0.0..=2.0).text("gusts sd (m/s²)"))
+        .on_hover_text("on the vehicle and on the load, drawn per step")
+        .changed();
+    ui.horizontal(|ui| {
+        changed |= ui.checkbox(&mut d.lag_on, "actuator lag").changed();
+        ui.add_enabled_ui(d.lag_on, |ui| {
+            changed |= ui
+                .add(
+                    egui::Slider::new(&mut d.lag_s, 0.005..=0.5)
+                        .logarithmic(true)
+                        .text("s"),
+                )
+                .changed();
+        });
+    });
+    changed |= ui
+        .add(egui::Slider::new(&mut d.cable_length_m, 0.2..=2.0).text("plant cable (m)"))
+        .on_hover_text("the model learned with 0.62 m")
+        .changed();
+    changed |= ui
+        .add(egui::Slider::new(&mut d.input_bound_m_s2, 0.5..=6.0).text("plant input bound (m/s²)"))
+        .on_hover_text("the commands saturate there; the model's box is 3 m/s²")
+        .changed();
+    changed |= ui
+        .add(egui::Slider::new(&mut d.axis_samples, 3..=21).text("axis samples k under noise"))
+        .on_hover_text("the axial policies fit a least-squares parabola to k samples per axis")
+        .changed();
+    if ui.button("No disturbances").clicked() {
+        *d = LiveDisturbance::default();
+        changed = true;
+    }
+    changed
 }
 
 /// Table 3's metrics for the runs shown (one trajectory per policy, not the

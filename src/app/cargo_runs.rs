@@ -10,10 +10,87 @@ use super::learned_theta::LearnedTheta;
 use super::timed_learner::TimedLearner;
 use crate::experiment::cargo::CargoExperimentParams;
 use crate::learn::{LearnStatus, Learner};
-use crate::policy::PolicyKind;
+use crate::policy::{Policy, PolicyKind};
+use crate::system::cargo::{CargoParams, STATE_DIM};
+use crate::system::cargo_plant::{CargoDisturbance, CargoPlant};
+use crate::system::noise::NoiseModel;
+use crate::system::plant::Plant;
+use crate::system::ControlAffine;
 use crate::task::cargo::{CargoMetrics, CargoTask};
 use crate::task::rollout::{Rollout, Trajectory};
+use crate::task::Task;
+use serde::{Deserialize, Serialize};
 use web_time::{Duration, Instant};
+
+/// Beyond the paper: the noise and plant the panel's plans fly under, set
+/// live while the animation plays ([`CargoRuns::set_disturbance`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct LiveDisturbance {
+    /// Process-noise sd per state component and 50 Hz step (SI units, rad).
+    pub process_noise: f64,
+    /// Gust sd on the vehicle and the load, m/s^2.
+    pub gust_m_s2: f64,
+    /// Whether the plant has a first-order actuator lag.
+    pub lag_on: bool,
+    /// The lag's time constant, s.
+    pub lag_s: f64,
+    /// The plant's cable length, m (the model learns with 0.62 m).
+    pub cable_length_m: f64,
+    /// The plant's input bound, m/s^2 (the model's box is 3 m/s^2).
+    pub input_bound_m_s2: f64,
+    /// Samples per axis `k` of the axial policies' regression under noise.
+    pub axis_samples: usize,
+}
+
+impl Default for LiveDisturbance {
+    fn default() -> Self {
+        let model = CargoParams::default();
+        Self {
+            process_noise: 0.0,
+            gust_m_s2: 0.0,
+            lag_on: false,
+            lag_s: 0.05,
+            cable_length_m: model.cable_length_m,
+            input_bound_m_s2: model.input_bound_m_s2,
+            axis_samples: 7,
+        }
+    }
+}
+
+impl LiveDisturbance {
+    /// The core's noise model and plant for a model of constants `model`;
+    /// refuses bad values with the core's reason.
+    pub fn resolve(
+        &self,
+        model: &CargoParams,
+    ) -> Result<(NoiseModel, Option<CargoDisturbance>), String> {
+        let noise = NoiseModel::uniform(STATE_DIM, self.process_noise, 0.0);
+        noise.validate(STATE_DIM).map_err(|e| e.0)?;
+        let differs = |a: f64, b: f64| (a != b).then_some(a);
+        let disturbance = CargoDisturbance {
+            cable_length_m: differs(self.cable_length_m, model.cable_length_m),
+            input_bound_m_s2: differs(self.input_bound_m_s2, model.input_bound_m_s2),
+            actuator_lag_s: self.lag_on.then_some(self.lag_s),
+            vehicle_gust_m_s2: self.gust_m_s2,
+            load_gust_m_s2: self.gust_m_s2,
+            ..CargoDisturbance::default()
+        };
+        disturbance.validate().map_err(|e| e.0)?;
+        let probe = crate::policy::PolicyParams {
+            axis_samples: self.axis_samples,
+            ..Default::default()
+        };
+        probe.validate(PolicyKind::ConvexSum, 3).map_err(|e| e.0)?;
+        Ok((noise, (!disturbance.is_none()).then_some(disturbance)))
+    }
+
+    /// Whether anything differs from the paper's noiseless model.
+    pub fn is_none(&self) -> bool {
+        self.resolve(&CargoParams::default())
+            .is_ok_and(|(noise, plant)| noise.is_zero() && plant.is_none())
+    }
+}
 
 /// Rollout steps between two looks at the clock: an axial decision takes
 /// `3 d_u + 1` samples, a baseline's thousands.
@@ -122,6 +199,7 @@ pub struct CargoRuns {
     /// One per shown policy, in the order asked.
     pub runs: Vec<PlanRun>,
     params: CargoExperimentParams,
+    disturbance: LiveDisturbance,
 }
 
 /// The policy whose theta a non-axial policy borrows when learning here.
@@ -218,7 +296,76 @@ impl CargoRuns {
             learn_jobs,
             runs,
             params,
+            disturbance: LiveDisturbance::default(),
         })
+    }
+
+    /// A rollout of `run` under the current disturbance, from the start or,
+    /// when `resume` is given, from its first rows.
+    fn rollout(
+        &self,
+        kind: PolicyKind,
+        theta: Vec<f64>,
+        resume: Option<(&Trajectory, usize)>,
+    ) -> Result<Rollout<CargoTask>, String> {
+        let (noise, plant) = self.disturbance.resolve(self.task.system().params())?;
+        let mut policy: Policy = self.params.policy(kind);
+        if !noise.is_zero() {
+            policy.params.axis_samples = self.disturbance.axis_samples;
+        }
+        let plant: Option<Box<dyn Plant>> = match plant {
+            Some(d) => Some(Box::new(
+                CargoPlant::new(self.task.system().params(), &d).map_err(|e| e.0)?,
+            )),
+            None => None,
+        };
+        let mut rollout = Rollout::new(
+            self.task.clone(),
+            policy,
+            theta,
+            self.start.clone(),
+            self.params.rollout.clone(),
+            0,
+        )
+        .and_then(|r| r.with_disturbances(noise, plant, 0))
+        .map_err(|e| e.0)?;
+        if let Some((trajectory, rows)) = resume {
+            rollout.resume_from(trajectory, rows).map_err(|e| e.0)?;
+        }
+        Ok(rollout)
+    }
+
+    /// Flies every plan under `disturbance` from the playback time `t_s` on:
+    /// what was flown before `t_s` is kept, the rest is replanned (within the
+    /// frame budget, by [`Self::work`]). Refuses bad values and changes nothing then.
+    pub fn set_disturbance(
+        &mut self,
+        disturbance: &LiveDisturbance,
+        t_s: f64,
+    ) -> Result<(), String> {
+        disturbance.resolve(self.task.system().params())?;
+        if *disturbance == self.disturbance {
+            return Ok(());
+        }
+        self.disturbance = disturbance.clone();
+        let dt = self.task.system().dt_s();
+        let rows = if t_s.is_finite() && t_s > 0.0 {
+            (t_s / dt).floor() as usize + 1
+        } else {
+            1
+        };
+        for i in 0..self.runs.len() {
+            let run = &self.runs[i];
+            let (Some(theta), Some(trajectory)) = (run.theta.clone(), run.trajectory()) else {
+                continue;
+            };
+            let state = match self.rollout(run.kind, theta, Some((trajectory, rows))) {
+                Ok(rollout) => PlanState::Planning(Box::new(rollout)),
+                Err(reason) => PlanState::Refused(reason),
+            };
+            self.runs[i].state = state;
+        }
+        Ok(())
     }
 
     /// Whether every plan is done or refused.
@@ -288,7 +435,8 @@ impl CargoRuns {
     /// Starts the waiting plans whose theta is known and steps the first
     /// unfinished one.
     fn advance_plans(&mut self, start: Instant, budget: Duration) {
-        for run in &mut self.runs {
+        let mut starting = Vec::new();
+        for (index, run) in self.runs.iter_mut().enumerate() {
             if !matches!(run.state, PlanState::Waiting) {
                 continue;
             }
@@ -307,16 +455,13 @@ impl CargoRuns {
                 }
             }
             let theta = run.theta.clone().unwrap_or_default();
-            run.state = match Rollout::new(
-                self.task.clone(),
-                self.params.policy(run.kind),
-                theta,
-                self.start.clone(),
-                self.params.rollout.clone(),
-                0,
-            ) {
+            starting.push((index, theta));
+        }
+        for (index, theta) in starting {
+            let kind = self.runs[index].kind;
+            self.runs[index].state = match self.rollout(kind, theta, None) {
                 Ok(rollout) => PlanState::Planning(Box::new(rollout)),
-                Err(e) => PlanState::Refused(e.0),
+                Err(reason) => PlanState::Refused(reason),
             };
         }
         // The cheap axial plans first, so that they show while a baseline's

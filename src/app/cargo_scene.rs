@@ -10,7 +10,7 @@ use super::cargo_runs::CargoRuns;
 use super::palette::policy_color;
 use super::scene3d::{ground_grid_ui, line_3d, polyline_3d, OrbitCamera, Projector};
 use crate::system::cargo::{CargoSystem, POSITION};
-use crate::task::rollout::Trajectory;
+use crate::task::rollout::{RolloutEnd, Trajectory};
 use crate::task::Task;
 use egui::{Color32, Painter, Stroke};
 
@@ -102,7 +102,7 @@ pub fn cargo_scene_ui(
     }
     let Some(runs) = runs else { return };
     let system = runs.task.system();
-    for run in &runs.runs {
+    for (index, run) in runs.runs.iter().enumerate() {
         let Some(trajectory) = run.trajectory() else {
             continue;
         };
@@ -139,6 +139,9 @@ pub fn cargo_scene_ui(
             let r = (proj.px_per_m(load) * 0.05).clamp(3.0, 20.0);
             painter.circle(s, r, colour, Stroke::new(1.0, text));
         }
+        if now + 1 == trajectory.rows.len() {
+            success_marker_ui(painter, &proj, p, trajectory.end, run.kind, index);
+        }
     }
     painter.text(
         rect.left_bottom() + egui::vec2(8.0, -8.0),
@@ -146,6 +149,43 @@ pub fn cargo_scene_ui(
         "drag to orbit, scroll to zoom, shift-drag to move the start; grid: z = 0 (the goal's height), 0.5 m squares",
         egui::FontId::proportional(12.0),
         visuals.weak_text_color(),
+    );
+}
+
+/// The success marker at a plan's end, once the playback reaches it: a
+/// ring where the goal set was reached, a cross where not, and a label
+/// (offset per run so that labels do not overlap).
+fn success_marker_ui(
+    painter: &Painter,
+    proj: &Projector,
+    p: [f64; 3],
+    end: Option<RolloutEnd>,
+    kind: crate::policy::PolicyKind,
+    index: usize,
+) {
+    let (Some(end), Some(s)) = (end, proj.project(p)) else {
+        return;
+    };
+    let colour = policy_color(kind);
+    let stroke = Stroke::new(2.5, colour);
+    let label = match end {
+        RolloutEnd::Goal => "goal reached",
+        RolloutEnd::TimeCap => "goal not reached (time cap)",
+        RolloutEnd::Diverged => "diverged",
+    };
+    if end == RolloutEnd::Goal {
+        painter.circle_stroke(s, 12.0, stroke);
+    } else {
+        let (a, b) = (egui::vec2(9.0, 9.0), egui::vec2(-9.0, 9.0));
+        painter.line_segment([s - a, s + a], stroke);
+        painter.line_segment([s - b, s + b], stroke);
+    }
+    painter.text(
+        s + egui::vec2(14.0, -14.0 - 15.0 * index as f32),
+        egui::Align2::LEFT_BOTTOM,
+        format!("{}: {label}", kind.label()),
+        egui::FontId::proportional(12.0),
+        colour,
     );
 }
 

@@ -70,6 +70,8 @@ mod policies_controls;
 mod registry;
 mod rendezvous_panel;
 mod rendezvous_scene;
+mod robustness_job;
+mod robustness_panel;
 pub mod route;
 mod scaling;
 pub mod scene3d;

@@ -156,6 +156,13 @@ pub const PAPER_MAP: &[MapRow] = &[
         panel: None,
     },
     MapRow {
+        paper: "Sec. 3.2, 5 (stochastic case)",
+        what: "beyond the paper: noise, gusts, lag, cable mismatch; least-squares axis maximum (`cafvi robustness`)",
+        kind: Kind::Result,
+        code: module("src/experiment/robustness.rs"),
+        panel: Some("Robustness"),
+    },
+    MapRow {
         paper: "Fig. 8-9",
         what: "rendezvous of a quadrotor and a ground robot, and of N vehicles and M robots \
                (`cafvi rendezvous`)",

@@ -6,5 +6,6 @@ pub mod fig3;
 pub mod fig4;
 pub mod quadratic_problems;
 pub mod rendezvous;
+pub mod robustness;
 pub mod table2;
 pub mod timing;

@@ -221,6 +221,29 @@ impl<T: Task> Rollout<T> {
         self.plant = plant;
     }
 
+    /// Continues from the first `rows` of `previous` (an earlier trajectory
+    /// of this task) instead of the start: a UI that changes the noise or
+    /// the plant mid-flight keeps what was flown so far and replans from
+    /// there. The plant's hidden state (an actuator lag's) restarts at 0.
+    pub fn resume_from(&mut self, previous: &Trajectory, rows: usize) -> Result<(), PolicyError> {
+        let d = self.task.system().state_dim();
+        let rows = rows.clamp(1, previous.rows.len().max(1));
+        let kept = previous.rows.get(..rows).unwrap_or_default();
+        if kept.is_empty() || kept.iter().any(|r| r.x.len() != d) {
+            return Err(PolicyError(format!(
+                "a trajectory to resume from needs rows of {d} states"
+            )));
+        }
+        self.trajectory.rows = kept.to_vec();
+        if let Some(last) = self.trajectory.rows.last_mut() {
+            last.u = None;
+        }
+        self.trajectory.samples = previous.samples;
+        self.steps = (rows - 1) as u64;
+        self.check_end();
+        Ok(())
+    }
+
     /// [`Self::set_noise`] and [`Self::set_plant`] on a new rollout.
     pub fn with_disturbances(
         mut self,

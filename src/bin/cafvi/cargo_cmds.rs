@@ -164,7 +164,7 @@ impl CargoArgs {
     }
 
     /// The experiment parameters, validated.
-    fn resolve(&self) -> Result<CargoExperimentParams, CliError> {
+    pub(crate) fn resolve(&self) -> Result<CargoExperimentParams, CliError> {
         self.check_counts(6, 3)?;
         let mut p: CargoExperimentParams = self.read_params()?;
         match self.preset {
@@ -429,7 +429,7 @@ pub(crate) fn write_trajectory_csv(
         .map_err(|e| CliError::Run(format!("cannot write {}: {e}", path.display())))
 }
 
-fn parse_policies(list: &[String]) -> Result<Vec<PolicyKind>, CliError> {
+pub(crate) fn parse_policies(list: &[String]) -> Result<Vec<PolicyKind>, CliError> {
     list.iter().map(|s| parse_policy(s)).collect()
 }
 

@@ -7,6 +7,7 @@ mod cargo_cmds;
 mod figure;
 mod policies;
 mod rendezvous_cmds;
+mod robustness;
 
 use clap::{Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -43,6 +44,8 @@ enum Command {
     Table4(cargo_cmds::Table4Args),
     /// Sec. 4.3: the rendezvous of N vehicles with loads and M ground robots, per policy.
     Rendezvous(rendezvous_cmds::RendezvousCmdArgs),
+    /// Beyond the paper: success, time and swing against noise, gusts and cable mismatch.
+    Robustness(robustness::RobustnessArgs),
 }
 
 /// A failure, with the exit status it maps to.
@@ -112,6 +115,7 @@ fn main() -> ExitCode {
         Command::Fig5(args) => cargo_cmds::fig5(args),
         Command::Table4(args) => cargo_cmds::table4(args),
         Command::Rendezvous(args) => rendezvous_cmds::rendezvous(args),
+        Command::Robustness(args) => robustness::robustness(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

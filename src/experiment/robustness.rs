@@ -1,0 +1,551 @@
+//! Beyond the paper: where the learned cargo controller still holds under
+//! noise and model mismatch.
+//!
+//! Three sweeps, each against the same trials per policy:
+//! - **noise**: process noise of sd `sigma` on every state component per
+//!   50 Hz step (SI units and rad), plus a fixed observation noise; theta is
+//!   learned under that noise (Algorithm 1 with noisy transitions), and the
+//!   axial policies fit their axis maxima by least squares over
+//!   `axis_samples_noisy` samples (the paper's "linear regression instead
+//!   of Lagrange interpolation");
+//! - **gust**: gusts of sd `g` on the vehicle and on the load;
+//! - **cable**: a plant cable length other than the 0.62 m learned with.
+//!
+//! Gusts, cable and the fixed `disturbance` (an actuator lag, a plant input
+//! bound) act on the plant only ([`crate::system::cargo_plant`]); the
+//! policy keeps sampling the model it learned with. Success = the true
+//! state reached the goal set within the cap.
+//!
+//! The work is cut into [`Unit`]s (a policy, a trial, a noise level to learn
+//! at), each steppable ([`UnitRun::step`]) so that the lab can spread it
+//! over frames and the CLI over threads.
+
+use super::cargo::{CargoExperimentParams, Stat};
+use crate::learn::{LearnOutcome, Learner};
+use crate::policy::{Policy, PolicyError, PolicyKind};
+use crate::system::cargo::STATE_DIM;
+use crate::system::cargo_plant::{CargoDisturbance, CargoPlant};
+use crate::system::noise::NoiseModel;
+use crate::system::plant::Plant;
+use crate::task::cargo::{CargoMetrics, CargoTask};
+use crate::task::rollout::Rollout;
+use serde::{Deserialize, Serialize};
+
+/// Which parameter a sweep varies.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Sweep {
+    /// Process-noise sd per component and step.
+    Noise,
+    /// Gust sd on the vehicle and the load, m/s^2.
+    Gust,
+    /// The plant's cable length, m.
+    Cable,
+}
+
+impl Sweep {
+    /// Every sweep, in report order.
+    pub const ALL: [Sweep; 3] = [Self::Noise, Self::Gust, Self::Cable];
+
+    /// A label with the level's unit.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Noise => "process noise sd",
+            Self::Gust => "gust sd m/s^2",
+            Self::Cable => "plant cable m",
+        }
+    }
+}
+
+/// The experiment's settings; serde, with our defaults.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct RobustnessParams {
+    /// Task, learning, planning, policy settings and starts.
+    pub base: CargoExperimentParams,
+    /// The policies compared.
+    pub policies: Vec<PolicyKind>,
+    /// Trials per policy and level (trial `i` uses seed `seed + i`).
+    pub trials: usize,
+    /// The first trial's seed.
+    pub seed: u64,
+    /// Process-noise levels (sd per component and step).
+    pub noise_levels: Vec<f64>,
+    /// The observation noise's sd per component in the noise sweep's
+    /// noisy levels.
+    pub observation_std: f64,
+    /// Gust levels (sd, m/s^2, on vehicle and load).
+    pub gusts_m_s2: Vec<f64>,
+    /// Plant cable lengths, m.
+    pub cable_lengths_m: Vec<f64>,
+    /// Disturbances on the plant in every cell (lag, input bound); the
+    /// sweeps set its gusts and cable length.
+    pub disturbance: CargoDisturbance,
+    /// Samples per axis `k` of the axial policies where noise is on.
+    pub axis_samples_noisy: usize,
+    /// Learn under each noise level (else plan the noiseless theta).
+    pub learn_under_noise: bool,
+}
+
+impl Default for RobustnessParams {
+    fn default() -> Self {
+        Self {
+            base: CargoExperimentParams::default(),
+            policies: PolicyKind::AXIAL.to_vec(),
+            trials: 10,
+            seed: 0,
+            noise_levels: vec![0.0, 1e-4, 3e-4, 1e-3, 3e-3],
+            observation_std: 0.0,
+            gusts_m_s2: vec![0.0, 0.05, 0.1, 0.2, 0.5, 1.0],
+            cable_lengths_m: vec![0.31, 0.465, 0.62, 0.93, 1.24],
+            disturbance: CargoDisturbance::default(),
+            axis_samples_noisy: 7,
+            learn_under_noise: true,
+        }
+    }
+}
+
+/// The most levels one sweep may hold.
+pub const MAX_LEVELS: usize = 64;
+
+impl RobustnessParams {
+    /// Checks every field: levels finite, non-negative (cable lengths
+    /// positive), at most [`MAX_LEVELS`] per sweep; `k` in [3, 64].
+    pub fn validate(&self) -> Result<(), PolicyError> {
+        self.base.validate()?;
+        if self.policies.is_empty() {
+            return Err(PolicyError("at least one policy is needed".into()));
+        }
+        if self.trials == 0 || self.trials > 100_000 {
+            return Err(PolicyError(format!(
+                "trials must be in [1, 100000], got {}",
+                self.trials
+            )));
+        }
+        for (sweep, levels) in [
+            (Sweep::Noise, &self.noise_levels),
+            (Sweep::Gust, &self.gusts_m_s2),
+            (Sweep::Cable, &self.cable_lengths_m),
+        ] {
+            if levels.len() > MAX_LEVELS {
+                return Err(PolicyError(format!(
+                    "{}: at most {MAX_LEVELS} levels",
+                    sweep.label()
+                )));
+            }
+            for &level in levels {
+                self.cell_setup(sweep, level)?;
+            }
+        }
+        let noisy = self.with_noise_policy(&self.base.policy(PolicyKind::ConvexSum), true);
+        for &kind in &self.policies {
+            let policy = Policy {
+                kind,
+                ..noisy.clone()
+            };
+            policy.params.validate(kind, 3)?;
+        }
+        Ok(())
+    }
+
+    /// The noise, plant disturbance of one cell, validated.
+    fn cell_setup(
+        &self,
+        sweep: Sweep,
+        level: f64,
+    ) -> Result<(NoiseModel, CargoDisturbance), PolicyError> {
+        let mut disturbance = self.disturbance.clone();
+        let noise = match sweep {
+            Sweep::Noise => NoiseModel::uniform(
+                STATE_DIM,
+                level,
+                if level > 0.0 {
+                    self.observation_std
+                } else {
+                    0.0
+                },
+            ),
+            Sweep::Gust => {
+                disturbance.vehicle_gust_m_s2 = level;
+                disturbance.load_gust_m_s2 = level;
+                NoiseModel::none()
+            }
+            Sweep::Cable => {
+                disturbance.cable_length_m = Some(level);
+                NoiseModel::none()
+            }
+        };
+        noise.validate(STATE_DIM)?;
+        disturbance.validate()?;
+        Ok((noise, disturbance))
+    }
+
+    /// `policy` with `axis_samples_noisy` samples per axis when `noisy`.
+    fn with_noise_policy(&self, policy: &Policy, noisy: bool) -> Policy {
+        let mut policy = policy.clone();
+        if noisy {
+            policy.params.axis_samples = self.axis_samples_noisy;
+        }
+        policy
+    }
+
+    /// The work: one unit per policy, trial and noise level learned at.
+    pub fn units(&self) -> Vec<Unit> {
+        let levels = if self.learn_under_noise {
+            self.noise_levels.len().max(1)
+        } else {
+            1
+        };
+        let mut units = Vec::new();
+        for &policy in &self.policies {
+            for trial in 0..self.trials {
+                for learn_level in 0..levels {
+                    units.push(Unit {
+                        policy,
+                        seed: self.seed + trial as u64,
+                        learn_level,
+                    });
+                }
+            }
+        }
+        units
+    }
+}
+
+/// A share of the work: learn theta for `policy` from `seed` (under noise
+/// level `learn_level` when learning under noise), then plan every cell
+/// that uses that theta.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Unit {
+    /// The policy.
+    pub policy: PolicyKind,
+    /// The trial's seed (learning, start, noise).
+    pub seed: u64,
+    /// The index into `noise_levels` learned at (0 without noise learning).
+    pub learn_level: usize,
+}
+
+/// One planned cell of one trial.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CellRecord {
+    /// The sweep.
+    pub sweep: Sweep,
+    /// The level's index in its sweep.
+    pub level: usize,
+    /// The policy.
+    pub policy: PolicyKind,
+    /// Whether theta was viable (a non-viable theta is not planned).
+    pub viable: bool,
+    /// The trajectory's metrics, when planned.
+    pub metrics: Option<CargoMetrics>,
+}
+
+/// A unit in progress: learning, then its rollouts one after the other.
+pub struct UnitRun {
+    unit: Unit,
+    params: RobustnessParams,
+    task: CargoTask,
+    learner: Option<Learner<CargoTask>>,
+    outcome: Option<LearnOutcome>,
+    /// The cells still to plan, and the one being planned.
+    cells: Vec<(Sweep, usize)>,
+    rollout: Option<(Sweep, usize, Rollout<CargoTask>)>,
+    records: Vec<CellRecord>,
+}
+
+/// Learning decisions per [`UnitRun::step`] (a part of an iteration, so
+/// that a step stays well inside a frame).
+pub const DECISIONS_PER_STEP: usize = 256;
+
+/// A seed stream per cell, so that cells draw independent noise.
+fn cell_seed(seed: u64, sweep: Sweep, level: usize) -> u64 {
+    seed ^ ((sweep as u64 + 1) << 40) ^ ((level as u64 + 1) << 32)
+}
+
+impl UnitRun {
+    /// Starts `unit` of `params` (which must have passed validation).
+    pub fn new(params: &RobustnessParams, unit: Unit) -> Result<Self, PolicyError> {
+        let task = params.base.task()?;
+        let level = params
+            .noise_levels
+            .get(unit.learn_level)
+            .copied()
+            .unwrap_or(0.0);
+        let noisy = params.learn_under_noise && level > 0.0;
+        let policy = params.with_noise_policy(&params.base.policy(unit.policy), noisy);
+        let noise = if noisy {
+            NoiseModel::uniform(STATE_DIM, level, 0.0)
+        } else {
+            NoiseModel::none()
+        };
+        let learner = Learner::new(task.clone(), policy, params.base.learn.clone(), unit.seed)?
+            .with_noise(noise, unit.seed)?;
+        let mut cells = Vec::new();
+        if params.learn_under_noise {
+            if unit.learn_level < params.noise_levels.len() {
+                cells.push((Sweep::Noise, unit.learn_level));
+            }
+        } else {
+            cells.extend((0..params.noise_levels.len()).map(|l| (Sweep::Noise, l)));
+        }
+        if unit.learn_level == 0 {
+            cells.extend((0..params.gusts_m_s2.len()).map(|l| (Sweep::Gust, l)));
+            cells.extend((0..params.cable_lengths_m.len()).map(|l| (Sweep::Cable, l)));
+        }
+        cells.reverse();
+        Ok(Self {
+            unit,
+            params: params.clone(),
+            task,
+            learner: Some(learner),
+            outcome: None,
+            cells,
+            rollout: None,
+            records: Vec::new(),
+        })
+    }
+
+    /// The unit.
+    pub fn unit(&self) -> Unit {
+        self.unit
+    }
+
+    /// Whether every cell is planned.
+    pub fn is_finished(&self) -> bool {
+        self.learner.is_none() && self.rollout.is_none() && self.cells.is_empty()
+    }
+
+    /// Up to [`DECISIONS_PER_STEP`] decisions of learning, or one planning
+    /// step; `Ok(false)` once finished.
+    pub fn step(&mut self) -> Result<bool, PolicyError> {
+        if let Some(learner) = &mut self.learner {
+            learner.advance(DECISIONS_PER_STEP);
+            if learner.is_finished() {
+                self.outcome = Some(learner.outcome());
+                self.learner = None;
+            }
+            return Ok(true);
+        }
+        if let Some((_, _, rollout)) = &mut self.rollout {
+            if rollout.step().is_some() && !rollout.is_finished() {
+                return Ok(true);
+            }
+            let (sweep, level, rollout) = self.rollout.take().expect("a rollout in progress");
+            self.records.push(CellRecord {
+                sweep,
+                level,
+                policy: self.unit.policy,
+                // A non-viable theta is planned only on request (plan_non_viable).
+                viable: self.outcome.as_ref().is_some_and(|o| o.viable),
+                metrics: Some(CargoMetrics::of(rollout.trajectory())),
+            });
+            return Ok(true);
+        }
+        let Some((sweep, level)) = self.cells.pop() else {
+            return Ok(false);
+        };
+        let outcome = self.outcome.as_ref().expect("learning is done");
+        let plannable = outcome.viable
+            || (self.params.base.plan_non_viable && outcome.theta.iter().all(|t| t.is_finite()));
+        if !plannable {
+            self.records.push(CellRecord {
+                sweep,
+                level,
+                policy: self.unit.policy,
+                viable: false,
+                metrics: None,
+            });
+            return Ok(true);
+        }
+        let value = match sweep {
+            Sweep::Noise => self.params.noise_levels[level],
+            Sweep::Gust => self.params.gusts_m_s2[level],
+            Sweep::Cable => self.params.cable_lengths_m[level],
+        };
+        let (noise, disturbance) = self.params.cell_setup(sweep, value)?;
+        let policy = self
+            .params
+            .with_noise_policy(&self.params.base.policy(self.unit.policy), !noise.is_zero());
+        let plant: Option<Box<dyn Plant>> = if disturbance.is_none() {
+            None
+        } else {
+            Some(Box::new(CargoPlant::new(
+                &self.params.base.task.model,
+                &disturbance,
+            )?))
+        };
+        let rollout = Rollout::new(
+            self.task.clone(),
+            policy,
+            outcome.theta.clone(),
+            self.params.base.start_state(self.unit.seed),
+            self.params.base.rollout.clone(),
+            self.unit.seed,
+        )?
+        .with_disturbances(noise, plant, cell_seed(self.unit.seed, sweep, level))?;
+        self.rollout = Some((sweep, level, rollout));
+        Ok(true)
+    }
+
+    /// The learning outcome, once learned.
+    pub fn outcome(&self) -> Option<&LearnOutcome> {
+        self.outcome.as_ref()
+    }
+
+    /// Runs to the end and returns the unit's records.
+    pub fn run(mut self) -> Result<UnitRecord, PolicyError> {
+        while self.step()? {}
+        Ok(self.finish())
+    }
+
+    /// The records so far (all of them once finished).
+    pub fn finish(self) -> UnitRecord {
+        UnitRecord {
+            unit: self.unit,
+            viable: self.outcome.as_ref().is_some_and(|o| o.viable),
+            theta: self.outcome.map(|o| o.theta).unwrap_or_default(),
+            cells: self.records,
+        }
+    }
+}
+
+/// What one unit produced.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct UnitRecord {
+    /// The unit.
+    pub unit: Unit,
+    /// Whether its theta was viable.
+    pub viable: bool,
+    /// The learned theta.
+    pub theta: Vec<f64>,
+    /// Its planned cells.
+    pub cells: Vec<CellRecord>,
+}
+
+/// One cell of the report: a policy at one level of one sweep, over trials.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RobustnessCell {
+    /// The sweep.
+    pub sweep: Sweep,
+    /// The level's value.
+    pub level: f64,
+    /// The policy.
+    pub policy: PolicyKind,
+    /// Trials.
+    pub trials: usize,
+    /// Trials whose theta was viable, in %.
+    pub viable_percent: f64,
+    /// Trials that reached the goal set, in %.
+    pub success_percent: f64,
+    /// Trials whose rollout diverged, in %.
+    pub diverged_percent: f64,
+    /// Time to the goal over the successful trials, s.
+    pub t_s: Stat,
+    /// The largest swing over the planned trials, degrees.
+    pub max_eta_deg: Stat,
+    /// The final distance from the goal over the planned trials, cm (how
+    /// close a controller holds where it cannot enter the small goal set).
+    pub final_p_cm: Stat,
+}
+
+/// The experiment's result, cell by cell.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RobustnessReport {
+    /// The settings.
+    pub params: RobustnessParams,
+    /// Sweeps x levels x policies.
+    pub cells: Vec<RobustnessCell>,
+}
+
+impl RobustnessReport {
+    /// Summarises the units' records.
+    pub fn summarize(params: &RobustnessParams, records: &[UnitRecord]) -> Self {
+        let mut cells = Vec::new();
+        for sweep in Sweep::ALL {
+            let levels = match sweep {
+                Sweep::Noise => &params.noise_levels,
+                Sweep::Gust => &params.gusts_m_s2,
+                Sweep::Cable => &params.cable_lengths_m,
+            };
+            for (level, &value) in levels.iter().enumerate() {
+                for &policy in &params.policies {
+                    let trials: Vec<&CellRecord> = records
+                        .iter()
+                        .flat_map(|r| &r.cells)
+                        .filter(|c| c.sweep == sweep && c.level == level && c.policy == policy)
+                        .collect();
+                    cells.push(RobustnessCell::of(sweep, value, policy, &trials));
+                }
+            }
+        }
+        Self {
+            params: params.clone(),
+            cells,
+        }
+    }
+
+    /// The cell of `policy` at level index `level` of `sweep`.
+    pub fn cell(&self, sweep: Sweep, level: usize, policy: PolicyKind) -> Option<&RobustnessCell> {
+        let per_level = self.params.policies.len();
+        let offset: usize = Sweep::ALL
+            .iter()
+            .take_while(|&&s| s != sweep)
+            .map(|&s| self.levels(s).len() * per_level)
+            .sum();
+        let index = self.params.policies.iter().position(|&p| p == policy)?;
+        self.cells.get(offset + level * per_level + index)
+    }
+
+    /// The levels of `sweep`.
+    pub fn levels(&self, sweep: Sweep) -> &[f64] {
+        match sweep {
+            Sweep::Noise => &self.params.noise_levels,
+            Sweep::Gust => &self.params.gusts_m_s2,
+            Sweep::Cable => &self.params.cable_lengths_m,
+        }
+    }
+}
+
+impl RobustnessCell {
+    fn of(sweep: Sweep, level: f64, policy: PolicyKind, trials: &[&CellRecord]) -> Self {
+        let n = trials.len().max(1) as f64;
+        let planned: Vec<&CargoMetrics> =
+            trials.iter().filter_map(|c| c.metrics.as_ref()).collect();
+        let completed: Vec<&&CargoMetrics> = planned.iter().filter(|m| m.completed).collect();
+        let percent = |count: usize| 100.0 * count as f64 / n;
+        Self {
+            sweep,
+            level,
+            policy,
+            trials: trials.len(),
+            viable_percent: percent(trials.iter().filter(|c| c.viable).count()),
+            success_percent: percent(completed.len()),
+            diverged_percent: percent(planned.iter().filter(|m| m.diverged).count()),
+            t_s: Stat::of(&completed.iter().map(|m| m.t_s).collect::<Vec<_>>()),
+            max_eta_deg: Stat::of(
+                &planned
+                    .iter()
+                    .map(|m| m.max_eta_rad.to_degrees())
+                    .collect::<Vec<_>>(),
+            ),
+            final_p_cm: Stat::of(
+                &planned
+                    .iter()
+                    .map(|m| 100.0 * m.final_p_m)
+                    .collect::<Vec<_>>(),
+            ),
+        }
+    }
+}
+
+/// Runs the whole experiment on this thread (the CLI spreads the units
+/// over threads instead).
+pub fn run(params: &RobustnessParams) -> Result<RobustnessReport, PolicyError> {
+    params.validate()?;
+    let records = params
+        .units()
+        .into_iter()
+        .map(|unit| UnitRun::new(params, unit)?.run())
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(RobustnessReport::summarize(params, &records))
+}

@@ -1,0 +1,149 @@
+//! Beyond the paper: the robustness experiment. Seeded runs repeat
+//! exactly; the undisturbed cells of the three sweeps agree with each other
+//! and with Table 3's trial (the deterministic path); noise changes the
+//! noisy cells; bad settings and flags are refused (CLI exit 2, one line).
+
+use cafvi_lab::experiment::cargo::{self, CargoExperimentParams};
+use cafvi_lab::experiment::robustness::{self, RobustnessParams, Sweep, UnitRun};
+use cafvi_lab::policy::PolicyKind;
+use std::process::Command;
+
+fn small() -> RobustnessParams {
+    let mut base = CargoExperimentParams::default();
+    base.learn.n_s = 150;
+    base.learn.max_iterations = 30;
+    base.rollout.max_duration_s = 30.0;
+    RobustnessParams {
+        base,
+        policies: vec![PolicyKind::ConvexSum, PolicyKind::Manhattan],
+        trials: 2,
+        seed: 4,
+        noise_levels: vec![0.0, 1e-3],
+        gusts_m_s2: vec![0.0, 0.2],
+        cable_lengths_m: vec![0.62, 0.9],
+        ..RobustnessParams::default()
+    }
+}
+
+#[test]
+fn seeded_runs_repeat_and_undisturbed_cells_are_the_deterministic_trial() {
+    let p = small();
+    let a = robustness::run(&p).unwrap();
+    assert_eq!(a, robustness::run(&p).unwrap());
+    assert_eq!(a.cells.len(), 2 * (2 + 2 + 2));
+    for kind in p.policies.clone() {
+        let noise0 = a.cell(Sweep::Noise, 0, kind).unwrap();
+        let gust0 = a.cell(Sweep::Gust, 0, kind).unwrap();
+        let cable0 = a.cell(Sweep::Cable, 0, kind).unwrap();
+        let strip = |c: &robustness::RobustnessCell| {
+            let mut c = c.clone();
+            c.level = 0.0;
+            c.sweep = Sweep::Noise;
+            format!("{c:?}")
+        };
+        assert_eq!(strip(noise0), strip(gust0), "{kind}");
+        assert_eq!(strip(noise0), strip(cable0), "{kind}");
+        assert_ne!(
+            format!("{:?}", noise0.max_eta_deg),
+            format!("{:?}", a.cell(Sweep::Noise, 1, kind).unwrap().max_eta_deg),
+            "{kind}: noise changes the swing"
+        );
+    }
+    // The undisturbed cell of one trial is Table 3's trial bit for bit.
+    let unit = p.units()[0];
+    let record = UnitRun::new(&p, unit).unwrap().run().unwrap();
+    let trial = cargo::trial(&p.base, unit.policy, unit.seed, &|| 0.0).unwrap();
+    assert_eq!(record.theta, trial.learning.theta);
+    let noise0 = record
+        .cells
+        .iter()
+        .find(|c| c.sweep == Sweep::Noise && c.level == 0)
+        .unwrap();
+    assert_eq!(noise0.metrics, trial.metrics);
+}
+
+#[test]
+fn bad_settings_are_refused() {
+    let bad = |f: &dyn Fn(&mut RobustnessParams)| {
+        let mut p = small();
+        f(&mut p);
+        p.validate().is_err() && robustness::run(&p).is_err()
+    };
+    assert!(bad(&|p| p.noise_levels = vec![-1e-3]));
+    assert!(bad(&|p| p.noise_levels = vec![f64::NAN]));
+    assert!(bad(&|p| p.observation_std = -1.0));
+    assert!(bad(&|p| p.gusts_m_s2 = vec![f64::INFINITY]));
+    assert!(bad(&|p| p.cable_lengths_m = vec![0.0]));
+    assert!(bad(&|p| p.axis_samples_noisy = 2));
+    assert!(bad(&|p| p.disturbance.actuator_lag_s = Some(0.0)));
+    assert!(bad(&|p| p.disturbance.actuator_lag_s = Some(1e6)));
+    assert!(bad(&|p| p.trials = 0));
+    assert!(bad(&|p| p.policies.clear()));
+    assert!(bad(&|p| p.noise_levels = vec![0.0; 65]));
+}
+
+#[test]
+fn cli_refuses_bad_robustness_flags_with_status_two_and_one_line() {
+    let cases: &[&[&str]] = &[
+        &["--noise-levels", "-0.001"],
+        &["--noise-levels", "nan"],
+        &["--observation-noise", "-1"],
+        &["--gusts", "0,inf"],
+        &["--cable-lengths", "0"],
+        &["--axis-samples", "2"],
+        &["--lag-s", "0"],
+        &["--lag-s", "-0.05"],
+        &["--lag-s", "1e9"],
+        &["--trials", "0"],
+        &["--policies", "greedy"],
+    ];
+    for args in cases {
+        let out = Command::new(env!("CARGO_BIN_EXE_cafvi"))
+            .arg("robustness")
+            .args(*args)
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+        assert_eq!(stderr.trim().lines().count(), 1, "{args:?}: {stderr}");
+        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+    }
+}
+
+#[test]
+fn cli_prints_json_cells() {
+    let out = Command::new(env!("CARGO_BIN_EXE_cafvi"))
+        .args([
+            "robustness",
+            "--trials=1",
+            "--policies=convex-sum",
+            "--noise-levels=0,0.001",
+            "--gusts=0.1",
+            "--cable-lengths=0.8",
+            "--lag-s=0.05",
+            "--n-s=100",
+            "--max-iterations=20",
+            "--max-duration=20",
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    assert!(stderr.starts_with("robustness: "), "{stderr}");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let cells = v["cells"].as_array().unwrap();
+    assert_eq!(cells.len(), 4);
+    for key in [
+        "sweep",
+        "level",
+        "policy",
+        "success_percent",
+        "t_s",
+        "max_eta_deg",
+        "final_p_cm",
+    ] {
+        assert!(cells[0].get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(v["disturbance"]["actuator_lag_s"], 0.05);
+}
