@@ -205,6 +205,12 @@ fn the_cargo_sliders_replan_while_the_animation_plays() {
     h.step();
     until_planned(&mut h);
     assert!(all_reach(verdicts(&h)), "{:?}", verdicts(&h));
+    // The end of the plans, where the success markers are drawn.
+    h.get_by_role_and_label(Role::Slider, "time")
+        .set_value_accesskit(1e3);
+    h.step();
+    h.step();
+    screenshot(&mut h, "cargo_end");
 }
 
 #[test]

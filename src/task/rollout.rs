@@ -11,7 +11,7 @@
 //! the true state, plus process noise. Without either, it is the paper's
 //! planner bit for bit.
 
-use super::{decide_stochastic, validate_task, Task, MAX_STATE_DIM};
+use super::{decide_stochastic, validate_task, Task};
 use crate::policy::{Policy, PolicyError};
 use crate::system::noise::NoiseModel;
 use crate::system::plant::Plant;
@@ -265,17 +265,16 @@ impl<T: Task> Rollout<T> {
         let system = self.task.system();
         let rows = &mut self.trajectory.rows;
         let last = rows.last_mut().expect("a trajectory has a start row");
-        let mut observed = [0.0; MAX_STATE_DIM];
-        let observed = &mut observed[..last.x.len()];
-        observed.copy_from_slice(&last.x);
+        // What the policy decides from (the planner stores a row per step anyway).
+        let mut observed = last.x.clone();
         self.noise
-            .perturb_observation(&mut self.noise_rng, observed);
+            .perturb_observation(&mut self.noise_rng, &mut observed);
         let process = (!self.noise.process_is_zero()).then_some((&self.noise, &mut self.noise_rng));
         let decision = decide_stochastic(
             &self.task,
             &self.policy,
             &self.theta,
-            &system.prepare(observed),
+            &system.prepare(&observed),
             process,
             &mut self.rng,
         );
