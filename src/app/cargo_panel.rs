@@ -19,7 +19,7 @@ use super::export::{png_button_ui, table_buttons_ui};
 use super::fields::{f64_field_ui, refusal_ui, u64_field_ui};
 use super::frame_stats::WORK_BUDGET;
 use super::learned_theta::{LearnedTheta, SharedTheta};
-use super::palette::{policy_color, policy_label_ui};
+use super::palette::{policy_checkboxes_ui, policy_label_ui};
 use super::scene3d::OrbitCamera;
 use super::{Nav, Panel, RunCommand};
 use crate::policy::PolicyKind;
@@ -283,20 +283,10 @@ impl CargoPanel {
         ui.heading("Policies");
         // Teacher mode offers the paper's three axial policies only.
         let teacher = super::teacher::is_on(ui.ctx());
-        for kind in PolicyKind::ALL {
-            if teacher && !kind.is_axial() {
-                continue;
-            }
-            let mut on = s.policies.contains(&kind);
-            let text = egui::RichText::new(kind.label()).color(policy_color(kind));
-            if ui.checkbox(&mut on, text).changed() {
-                if on {
-                    s.policies.push(kind);
-                } else {
-                    s.policies.retain(|k| *k != kind);
-                }
-            }
-        }
+        let offered = PolicyKind::ALL
+            .into_iter()
+            .filter(|k| !teacher || k.is_axial());
+        policy_checkboxes_ui(ui, offered, &mut s.policies);
         ui.separator();
         ui.heading("Start (m)");
         ui.small("the vehicle at rest, load hanging; the goal is the origin");

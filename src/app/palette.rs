@@ -70,6 +70,26 @@ pub fn policy_label_ui(ui: &mut egui::Ui, kind: PolicyKind) -> egui::Response {
     .inner
 }
 
+/// One checkbox per policy `offered`, its name in its colour, toggling its
+/// place in `policies`.
+pub fn policy_checkboxes_ui(
+    ui: &mut egui::Ui,
+    offered: impl IntoIterator<Item = PolicyKind>,
+    policies: &mut Vec<PolicyKind>,
+) {
+    for kind in offered {
+        let mut on = policies.contains(&kind);
+        let text = egui::RichText::new(kind.label()).color(policy_color(kind));
+        if ui.checkbox(&mut on, text).changed() {
+            if on {
+                policies.push(kind);
+            } else {
+                policies.retain(|k| *k != kind);
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

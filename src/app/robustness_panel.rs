@@ -7,7 +7,7 @@
 
 use super::cargo_panel::FRAME_BUDGET;
 use super::fields::{refusal_ui, u64_field_ui, usize_field_ui};
-use super::palette::{policy_color, policy_marker};
+use super::palette::{policy_checkboxes_ui, policy_color, policy_marker};
 use super::robustness_job::RobustnessJob;
 use super::{Nav, Panel};
 use crate::experiment::robustness::{RobustnessParams, RobustnessReport, Sweep};
@@ -152,17 +152,7 @@ impl Panel for RobustnessPanel {
     fn controls_ui(&mut self, ui: &mut egui::Ui) {
         let s = &mut self.settings;
         ui.heading("Policies");
-        for kind in PolicyKind::ALL {
-            let mut on = s.policies.contains(&kind);
-            let text = egui::RichText::new(kind.label()).color(policy_color(kind));
-            if ui.checkbox(&mut on, text).changed() {
-                if on {
-                    s.policies.push(kind);
-                } else {
-                    s.policies.retain(|k| *k != kind);
-                }
-            }
-        }
+        policy_checkboxes_ui(ui, PolicyKind::ALL, &mut s.policies);
         ui.small("Discrete, HOOT and HOO learn thousands of times slower: minutes per trial");
         ui.separator();
         ui.heading("Experiment");
