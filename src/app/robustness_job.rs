@@ -8,8 +8,10 @@ use crate::experiment::robustness::{
 };
 use web_time::{Duration, Instant};
 
-/// Unit steps between two looks at the clock.
-const STEPS_PER_CHECK: usize = 8;
+/// Unit steps between two looks at the clock (a step is at most
+/// [`crate::experiment::robustness::DECISIONS_PER_STEP`] learning decisions
+/// or one planning decision).
+const STEPS_PER_CHECK: usize = 2;
 
 /// The experiment in progress (or done).
 pub struct RobustnessJob {

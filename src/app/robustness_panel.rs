@@ -5,8 +5,8 @@
 //! `cafvi robustness`). The experiment runs within a per-frame budget;
 //! the curves fill in as units finish.
 
-use super::cargo_panel::FRAME_BUDGET;
 use super::fields::{refusal_ui, u64_field_ui, usize_field_ui};
+use super::frame_stats::WORK_BUDGET;
 use super::palette::{policy_checkboxes_ui, policy_color, policy_marker};
 use super::robustness_job::RobustnessJob;
 use super::{Nav, Panel};
@@ -141,7 +141,7 @@ impl Panel for RobustnessPanel {
         if job.is_finished() {
             return;
         }
-        if let Err(reason) = job.work(FRAME_BUDGET) {
+        if let Err(reason) = job.work(WORK_BUDGET) {
             self.error = Some(reason);
             self.job = None;
             return;
