@@ -217,6 +217,10 @@ impl Panel for RobustnessPanel {
         self.error = None;
         Ok(())
     }
+
+    fn default_settings(&self) -> Option<serde_json::Value> {
+        serde_json::to_value(RobustnessSettings::default()).ok()
+    }
 }
 
 /// The value of `measure` in one cell, where there is one.
