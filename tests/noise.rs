@@ -140,14 +140,16 @@ fn bad_noise_is_refused_by_the_learner_and_the_planner() {
         process_std: vec![f64::NAN; STATE_DIM],
         observation_std: Vec::new(),
     };
-    let learner = Learner::new(
-        p.task().unwrap(),
-        p.policy(PolicyKind::Manhattan),
-        p.learn.clone(),
-        0,
-    )
-    .unwrap();
-    assert!(learner.with_noise(bad.clone(), 0).is_err());
+    let learner = || {
+        Learner::new(
+            p.task().unwrap(),
+            p.policy(PolicyKind::Manhattan),
+            p.learn.clone(),
+            0,
+        )
+        .unwrap()
+    };
+    assert!(learner().with_noise(bad.clone(), 0).is_err());
     let rollout = Rollout::new(
         p.task().unwrap(),
         p.policy(PolicyKind::Manhattan),
@@ -162,14 +164,7 @@ fn bad_noise_is_refused_by_the_learner_and_the_planner() {
         process_std: vec![0.1; 3],
         observation_std: Vec::new(),
     };
-    let learner = Learner::new(
-        p.task().unwrap(),
-        p.policy(PolicyKind::Manhattan),
-        p.learn.clone(),
-        0,
-    )
-    .unwrap();
-    assert!(learner.with_noise(short, 0).is_err());
+    assert!(learner().with_noise(short, 0).is_err());
 }
 
 /// The cargo defaults (n_s = 1000, 300 iterations) under process noise of

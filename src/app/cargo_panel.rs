@@ -637,7 +637,7 @@ fn metrics_table(runs: &CargoRuns) -> Table {
 fn disturbance_ui(ui: &mut egui::Ui, d: &mut LiveDisturbance) -> bool {
     ui.heading("Disturbances");
     ui.small(
-        "beyond the paper: applied from the playback time on, while the animation plays;          θ stays the one learned on the noiseless 0.62 m model",
+        "beyond the paper: applied from the playback time on, while the animation plays; θ stays the one learned on the noiseless 0.62 m model",
     );
     let mut changed = false;
     changed |= ui
