@@ -204,3 +204,61 @@ fn a_rollout_resumed_from_its_own_prefix_repeats_the_rest() {
     assert_eq!(resumed.rows, full.rows);
     assert_eq!(resumed.end, full.end);
 }
+
+/// The noise model and the plant are generic: the rendezvous task (Sec.
+/// 4.3) learns under noise and flies a plant whose vehicle cable is longer
+/// than its model's, with nothing rendezvous-specific in the noise code;
+/// zero noise is its deterministic plan bit for bit.
+#[test]
+fn the_rendezvous_task_runs_under_noise_and_on_another_plant() {
+    use cafvi_lab::experiment::rendezvous::{self, RendezvousExperimentParams};
+    use cafvi_lab::system::rendezvous::RendezvousSystem;
+    use cafvi_lab::system::ControlAffine;
+    use cafvi_lab::task::Task;
+    let mut p = RendezvousExperimentParams::default();
+    p.learn.n_s = 150;
+    p.learn.max_iterations = 30;
+    p.rollout.max_duration_s = 20.0;
+    let task = p.task().unwrap();
+    let d_x = task.system().state_dim();
+    let noise = NoiseModel::uniform(d_x, 1e-4, 1e-4);
+    let kind = PolicyKind::ConvexSum;
+    let learned = Learner::new(task.clone(), p.policy(kind), p.learn.clone(), 1)
+        .unwrap()
+        .with_noise(noise.clone(), 1)
+        .unwrap()
+        .run();
+    assert!(learned.theta.iter().all(|t| t.is_finite()));
+    let theta = rendezvous::learn(&p, kind, 1, &|| 0.0)
+        .unwrap()
+        .outcome
+        .theta;
+    let rollout = |noise: NoiseModel, plant: Option<Box<dyn Plant>>| {
+        Rollout::new(
+            task.clone(),
+            p.policy(kind),
+            theta.clone(),
+            task.start_state(),
+            p.rollout.clone(),
+            1,
+        )
+        .unwrap()
+        .with_disturbances(noise, plant, 1)
+        .unwrap()
+        .run()
+    };
+    let reference = rendezvous::plan(&p, kind, &theta, 1).unwrap();
+    assert_eq!(rollout(NoiseModel::uniform(d_x, 0.0, 0.0), None), reference);
+    let noisy = rollout(noise, None);
+    assert_eq!(noisy.rows.len().min(2), 2);
+    assert_ne!(noisy.rows, reference.rows);
+    let mut longer = p.task.model.clone();
+    longer.vehicle.cable_length_m = 1.2;
+    let plant = ModelPlant(RendezvousSystem::new(longer).unwrap());
+    let mismatched = rollout(NoiseModel::none(), Some(Box::new(plant)));
+    assert_ne!(mismatched.rows, reference.rows);
+    assert!(mismatched
+        .rows
+        .iter()
+        .all(|r| r.x.iter().all(|v| v.is_finite())));
+}
