@@ -1,0 +1,72 @@
+//! The noisy inner loop stays allocation-free: a decision on the
+//! stochastic model (process noise on every sample of Q, the least-squares
+//! axis maximum over k = 7 samples) allocates exactly as often as the
+//! paper's deterministic eq. (12) decision (the returned input and the
+//! policy's own working vector), counted by a global allocator.
+
+use cafvi_lab::experiment::cargo::CargoExperimentParams;
+use cafvi_lab::policy::PolicyKind;
+use cafvi_lab::system::cargo::STATE_DIM;
+use cafvi_lab::system::noise::NoiseModel;
+use cafvi_lab::system::ControlAffine;
+use cafvi_lab::task::{decide_stochastic, Task};
+use rand::rngs::StdRng;
+use rand::SeedableRng;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn a_noisy_regression_decision_allocates_as_the_deterministic_one() {
+    let p = CargoExperimentParams::default();
+    let task = p.task().unwrap();
+    let theta = [-23.3, -0.45, -47.3, -0.58];
+    let mut x = vec![0.0; STATE_DIM];
+    x[0] = -2.0;
+    x[1] = 1.5;
+    x[6] = 0.1;
+    let prepared = task.system().prepare(&x);
+    let noise = NoiseModel::uniform(STATE_DIM, 1e-3, 0.0);
+    for kind in PolicyKind::AXIAL {
+        let count = |noisy: bool| {
+            let mut policy = p.policy(kind);
+            let mut noise_rng = StdRng::seed_from_u64(1);
+            let mut rng = StdRng::seed_from_u64(2);
+            if noisy {
+                policy.params.axis_samples = 7;
+            }
+            let before = ALLOCATIONS.load(Ordering::Relaxed);
+            let decision = decide_stochastic(
+                &task,
+                &policy,
+                &theta,
+                &prepared,
+                noisy.then_some((&noise, &mut noise_rng)),
+                &mut rng,
+            );
+            let after = ALLOCATIONS.load(Ordering::Relaxed);
+            (after - before, decision.samples)
+        };
+        let (plain, plain_samples) = count(false);
+        let (noisy, noisy_samples) = count(true);
+        assert!(noisy_samples > plain_samples, "{kind}: k = 7 samples more");
+        assert_eq!(noisy, plain, "{kind}: allocations per decision");
+        assert!(plain <= 2, "{kind}: {plain} allocations");
+    }
+}
