@@ -208,13 +208,20 @@ impl PoliciesPanel {
             Fig3Axes::EccentricityRotation => ("eccentricity", "major axis (deg)"),
         };
         let bar_width = 80.0;
-        let width = ((ui.available_width() - bar_width) / 2.0 - 8.0).max(160.0);
+        // Two maps a row, or one where two would be under 200 points wide
+        // (a phone held upright).
+        let per_row = if (ui.available_width() - bar_width) / 2.0 - 8.0 >= 200.0 {
+            2
+        } else {
+            1
+        };
+        let width = ((ui.available_width() - bar_width) / per_row as f32 - 8.0).max(160.0);
         let size = Vec2::new(width, (width * 0.42).clamp(140.0, 200.0));
         let mut hovered = None;
         let mut clicked = None;
-        for row in 0..2 {
+        for row in 0..4 / per_row {
             ui.horizontal(|ui| {
-                for k in [2 * row, 2 * row + 1] {
+                for k in (per_row * row)..(per_row * (row + 1)) {
                     let map = HeatMap {
                         title: TITLES[k],
                         texture: &textures[k],
@@ -294,11 +301,19 @@ impl PoliciesPanel {
         } else {
             "example"
         };
-        ui.horizontal_top(|ui| {
+        // Beside each other, or stacked on a narrow screen.
+        let layout = if ui.available_width() >= 700.0 {
+            egui::Layout::left_to_right(egui::Align::Min)
+        } else {
+            egui::Layout::top_down(egui::Align::Min)
+        };
+        ui.with_layout(layout, |ui| {
             ui.vertical(|ui| {
                 ui.strong(format!("Fig. 2: the {source} cell's Q over the input box"));
                 match &self.fig2 {
-                    Some((_, data)) => data.plot_ui(ui, Vec2::new(330.0, 300.0)),
+                    Some((_, data)) => {
+                        data.plot_ui(ui, Vec2::new(330.0_f32.min(ui.available_width()), 300.0))
+                    }
                     None => {
                         ui.label("This cell is not an elliptic paraboloid: Q has no maximum.");
                     }

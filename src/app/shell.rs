@@ -596,10 +596,18 @@ impl LabApp {
             });
             return;
         };
-        if ui.available_width() < NARROW_WIDTH {
+        let narrow = ui.available_width() < NARROW_WIDTH;
+        if narrow {
             // A phone held upright: the controls fold above the content.
             let open = &mut self.narrow_controls_open;
-            egui::Panel::top("controls_narrow").show(ui, |ui| {
+            // Open: 45 % of the screen's height, scrolled; closed: one line.
+            let folded = if *open {
+                let height = ui.ctx().content_rect().height() * 0.45;
+                egui::Panel::top("controls_narrow_open").exact_size(height)
+            } else {
+                egui::Panel::top("controls_narrow")
+            };
+            folded.show(ui, |ui| {
                 let label = if *open {
                     "Hide controls"
                 } else {
@@ -610,7 +618,7 @@ impl LabApp {
                 }
                 if *open {
                     egui::ScrollArea::vertical()
-                        .max_height(ui.ctx().content_rect().height() * 0.45)
+                        .auto_shrink([false, false])
                         .show(ui, |ui| panel.controls_ui(ui));
                 }
             });
@@ -627,7 +635,18 @@ impl LabApp {
                 });
         }
         let mut nav = Nav::new(&self.infos);
-        egui::CentralPanel::default().show(ui, |ui| panel.content_ui(ui, &mut nav));
+        egui::CentralPanel::default().show(ui, |ui| {
+            if narrow {
+                // A phone: tables and plots wider than the screen, and
+                // panels drawn for a desktop's height, scroll.
+                egui::ScrollArea::both()
+                    .id_salt("narrow content")
+                    .auto_shrink([false, false])
+                    .show(ui, |ui| panel.content_ui(ui, &mut nav));
+            } else {
+                panel.content_ui(ui, &mut nav);
+            }
+        });
         if let Some(index) = nav.requested() {
             self.select(index);
         }
