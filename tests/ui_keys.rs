@@ -171,3 +171,24 @@ fn reset_to_paper_defaults_restores_the_settings() {
     harness.run_steps(2);
     assert_eq!(harness.state().url_hash(), "#cargo?");
 }
+
+#[test]
+fn copy_link_copies_the_view_and_says_so() {
+    let mut harness = open("#learner?seed=7&teacher=1");
+    harness.get_by_label("Copy link").click();
+    harness.step();
+    let copied: Vec<String> = harness
+        .output()
+        .platform_output
+        .commands
+        .iter()
+        .filter_map(|command| match command {
+            egui::OutputCommand::CopyText(text) => Some(text.clone()),
+            _ => None,
+        })
+        .collect();
+    // Natively the link is the hash (the native lab's first argument).
+    assert_eq!(copied, ["#learner?seed=7&teacher=1"]);
+    harness.run_steps(2);
+    harness.get_by_label("Link copied");
+}

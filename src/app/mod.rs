@@ -36,6 +36,15 @@
 //!    [`panels`] (`src/app/registry.rs`):
 //!    `Box::new(my_panel::MyPanel::default()),`.
 //!
+//! With `save_settings`/`load_settings` and `default_settings` (the paper's
+//! defaults, same shape) the panel's settings also go into the URL hash
+//! (`#my-panel?seed=3`, see [`url_state`]), are checked field by field on the
+//! way in (add `settings_problem` for out-of-range values), load from a
+//! dropped settings file and reset with "Reset to paper defaults". A panel
+//! with a run (learning, measuring, playback) implements `run_command` for
+//! the keys Space, `.` and R. [`export`] gives CSV/JSON/PNG buttons;
+//! [`teacher::advanced_ui`] wraps controls a class can skip.
+//!
 //! The tab, the URL hash, persistence of its settings and the link from the
 //! Paper panel's map (rows whose panel is named "My panel" stop saying
 //! "(coming)"; the rows are in [`paper_map::PAPER_MAP`]) follow from that.

@@ -37,7 +37,9 @@ pub fn hash_for(id: &str) -> String {
     format!("#{id}")
 }
 
-fn shorten(text: &str) -> String {
+/// `text`, cut to [`MAX_SHOWN_CHARS`] characters and an ellipsis when longer
+/// (for repeating what a person gave back to them).
+pub fn shorten(text: &str) -> String {
     if text.chars().count() <= MAX_SHOWN_CHARS {
         text.to_owned()
     } else {

@@ -12,6 +12,7 @@
 //! value that cannot be read, or that the panel refuses, is skipped with a
 //! note and the other fields still apply.
 
+use super::route::shorten;
 use serde_json::Value;
 
 /// The longest hash read, in bytes; a longer one is cut there (with a note).
@@ -122,17 +123,6 @@ pub fn percent_decode(text: &str) -> Option<String> {
         }
     }
     String::from_utf8(out).ok()
-}
-
-fn shorten(text: &str) -> String {
-    const MAX: usize = 40;
-    if text.chars().count() <= MAX {
-        text.to_owned()
-    } else {
-        let mut short: String = text.chars().take(MAX).collect();
-        short.push_str("...");
-        short
-    }
 }
 
 /// The pairs of `current` that differ from `defaults`: one per leaf (a
