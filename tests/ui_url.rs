@@ -158,11 +158,28 @@ proptest! {
         }))?;
     }
 
+    #[test]
+    fn rendezvous_and_robustness_settings_round_trip(
+        vehicles in 0usize..=3,
+        robots in 0usize..=3,
+        accel in finite(0.0..4.0),
+        seed in any::<u64>(),
+        grids in any::<bool>(),
+        trials in 1usize..10,
+        measure in prop::sample::select(vec!["success", "time", "max-swing", "final-distance"]),
+    ) {
+        round_trip("rendezvous", json!({
+            "vehicles": vehicles, "robots": robots, "robot_accel_m_s2": accel,
+            "seed": seed, "include_grids": grids,
+        }))?;
+        round_trip("robustness", json!({"trials": trials, "seed": seed, "measure": measure}))?;
+    }
+
     /// Any text as a hash: no panic, and the hash the lab then gives opens
     /// to itself (the lab writes only what it reads back).
     #[test]
     fn any_hash_opens_without_panic(hash in ".{0,200}", id in prop::sample::select(
-        vec!["paper", "policies", "scaling", "learner", "cargo"])) {
+        vec!["paper", "policies", "scaling", "learner", "cargo", "rendezvous", "robustness"])) {
         for text in [hash.clone(), format!("#{id}?{hash}")] {
             let app = open(&text);
             let again = app.url_hash();
@@ -258,6 +275,8 @@ fn malformed_hashes_never_panic_and_say_why() {
         "#policies?view=sideways",
         "#scaling?max_dim=0",
         "#paper?show_method=2",
+        "#rendezvous?vehicles=99",
+        "#rendezvous?robot_accel_m_s2=-1",
         "#paper?x=%FF%FE",
         "#no-such-panel?seed=1",
         "##cargo",

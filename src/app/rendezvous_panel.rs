@@ -13,7 +13,7 @@ use super::palette::policy_color;
 use super::rendezvous_scene::{rendezvous_scene_ui, top_view_ui};
 use super::scene3d::OrbitCamera;
 use super::timed_learner::TimedLearner;
-use super::{Nav, Panel};
+use super::{Nav, Panel, RunCommand};
 use crate::experiment::rendezvous::{fraction_along, RendezvousExperimentParams};
 use crate::learn::Learner;
 use crate::policy::PolicyKind;
@@ -40,6 +40,30 @@ enum Stage {
     Planned,
     /// The parameters were refused, or learning gave no viable theta.
     Stopped(String),
+}
+
+/// The panel's settings as kept between starts and in the URL hash
+/// (`#rendezvous?vehicles=2&robots=1`).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+struct RendezvousSettings {
+    vehicles: usize,
+    robots: usize,
+    robot_accel_m_s2: f64,
+    seed: u64,
+    include_grids: bool,
+}
+
+impl Default for RendezvousSettings {
+    fn default() -> Self {
+        Self {
+            vehicles: 1,
+            robots: 1,
+            robot_accel_m_s2: 1.0,
+            seed: 0,
+            include_grids: false,
+        }
+    }
 }
 
 /// The Rendezvous panel.
@@ -362,6 +386,76 @@ impl Panel for RendezvousPanel {
         ui.label(format!("t = {:.2} s of {duration:.2} s", self.t_s));
         ui.add(egui::Slider::new(&mut self.t_s, 0.0..=duration.max(0.01)).text("t (s)"));
         self.status_ui(ui);
+    }
+
+    fn save_settings(&self) -> Option<serde_json::Value> {
+        serde_json::to_value(RendezvousSettings {
+            vehicles: self.vehicles,
+            robots: self.robots,
+            robot_accel_m_s2: self.robot_accel_m_s2,
+            seed: self.seed,
+            include_grids: self.include_grids,
+        })
+        .ok()
+    }
+
+    fn load_settings(&mut self, settings: serde_json::Value) -> Result<(), String> {
+        let s: RendezvousSettings = serde_json::from_value(settings).map_err(|e| e.to_string())?;
+        self.include_grids = s.include_grids;
+        let changed = (self.vehicles, self.robots, self.robot_accel_m_s2, self.seed)
+            != (s.vehicles, s.robots, s.robot_accel_m_s2, s.seed);
+        self.vehicles = s.vehicles;
+        self.robots = s.robots;
+        self.robot_accel_m_s2 = s.robot_accel_m_s2;
+        self.seed = s.seed;
+        if changed {
+            self.restart();
+        }
+        Ok(())
+    }
+
+    fn default_settings(&self) -> Option<serde_json::Value> {
+        serde_json::to_value(RendezvousSettings::default()).ok()
+    }
+
+    /// The sliders' ranges (a URL or a stored file may give any number).
+    fn settings_problem(&self) -> Option<String> {
+        if self.vehicles > 12 || self.robots > 8 {
+            return Some(format!(
+                "N must be in [0, 12] and M in [0, 8], got N = {}, M = {}",
+                self.vehicles, self.robots
+            ));
+        }
+        if !(0.0..=4.0).contains(&self.robot_accel_m_s2) {
+            return Some(format!(
+                "the robot accel limit must be in [0, 4] m/s^2, got {}",
+                self.robot_accel_m_s2
+            ));
+        }
+        None
+    }
+
+    fn run_command(&mut self, command: RunCommand) -> bool {
+        match command {
+            RunCommand::PauseResume => {
+                if !self.playing && self.t_s >= self.duration_s() {
+                    self.t_s = 0.0;
+                }
+                self.playing = !self.playing;
+            }
+            RunCommand::Step => {
+                self.playing = false;
+                // One model step.
+                let dt_s = self.task.as_ref().map_or(0.05, |task| {
+                    use crate::system::ControlAffine as _;
+                    use crate::task::Task as _;
+                    task.system().dt_s()
+                });
+                self.t_s = (self.t_s + dt_s).min(self.duration_s());
+            }
+            RunCommand::Reset => self.restart(),
+        }
+        true
     }
 
     fn content_ui(&mut self, ui: &mut egui::Ui, _nav: &mut Nav<'_>) {
