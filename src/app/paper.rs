@@ -281,7 +281,8 @@ impl Panel for PaperPanel {
         egui::ScrollArea::vertical()
             .auto_shrink([false, false])
             .show(ui, |ui| {
-                ui.set_max_width(820.0);
+                // At most 820 points wide, and no wider than the screen (a phone).
+                ui.set_max_width(ui.available_width().min(820.0));
                 self.paper_ui(ui);
                 ui.add_space(12.0);
                 self.method_ui(ui);

@@ -639,10 +639,16 @@ impl LabApp {
             if narrow {
                 // A phone: tables and plots wider than the screen, and
                 // panels drawn for a desktop's height, scroll.
+                // Text wraps at the screen's width; only what cannot wrap
+                // (a table's columns) reaches past it.
+                let width = ui.available_width();
                 egui::ScrollArea::both()
                     .id_salt("narrow content")
                     .auto_shrink([false, false])
-                    .show(ui, |ui| panel.content_ui(ui, &mut nav));
+                    .show(ui, |ui| {
+                        ui.set_max_width(width);
+                        panel.content_ui(ui, &mut nav);
+                    });
             } else {
                 panel.content_ui(ui, &mut nav);
             }
