@@ -1,11 +1,10 @@
 //! The frame budget (issue 7): how long the lab's own work takes per frame
-//! (the panels' logic and their UI code, not egui's tessellation or the GPU),
-//! over the last [`WINDOW`] frames, as p50 and p99. The shell logs a summary
-//! every [`REPORT_EVERY_S`] seconds while frames are drawn
-//! (`frame logic: p50 ... ms, p99 ... ms`), which the browser test reads from
-//! the console.
+//! (the panels' logic and their UI code, not egui's tessellation or the GPU).
+//! The shell logs, every [`REPORT_EVERY_S`] seconds while frames are drawn,
+//! the p50, p99 and maximum of the frames since the last summary
+//! (`frame logic: p50 ... ms, p99 ... ms, max ... ms over N frames`), which
+//! the browser test reads from the console.
 
-use std::collections::VecDeque;
 use web_time::Duration;
 
 /// What a panel's long work (learning, planning, a figure's grid) may take
@@ -13,56 +12,62 @@ use web_time::Duration;
 /// the browser stays smooth. A part of the work always runs.
 pub const WORK_BUDGET: Duration = Duration::from_millis(3);
 
-/// Frames kept for the percentiles.
-pub const WINDOW: usize = 600;
-
 /// Seconds between two logged summaries.
 pub const REPORT_EVERY_S: f64 = 5.0;
+
+/// The most frames one summary holds (at 60 frames per second for
+/// [`REPORT_EVERY_S`]; more are dropped, oldest first, never expected).
+const MAX_FRAMES: usize = 1200;
 
 /// The prefix of the logged summary (the browser test parses the line).
 pub const REPORT_PREFIX: &str = "frame logic:";
 
-/// Per-frame work times of the last [`WINDOW`] frames.
+/// Per-frame work times since the last summary.
 #[derive(Debug, Default)]
 pub struct FrameStats {
-    recent_s: VecDeque<f64>,
+    since_report_s: Vec<f64>,
     /// When the last summary was due, in s from the caller's origin.
     last_report_s: f64,
 }
 
 impl FrameStats {
     /// Records one frame's work, in s, at `now_s` (s from any fixed
-    /// origin); returns the summary line to log when one is due.
+    /// origin); returns the summary line to log when one is due, and starts
+    /// the next period.
     pub fn record(&mut self, work_s: f64, now_s: f64) -> Option<String> {
-        if self.recent_s.len() == WINDOW {
-            self.recent_s.pop_front();
+        if self.since_report_s.len() == MAX_FRAMES {
+            self.since_report_s.remove(0);
         }
-        self.recent_s.push_back(work_s);
-        let due = now_s - self.last_report_s >= REPORT_EVERY_S;
-        if due {
-            self.last_report_s = now_s;
+        self.since_report_s.push(work_s);
+        if now_s - self.last_report_s < REPORT_EVERY_S {
+            return None;
         }
-        due.then(|| self.summary())
+        self.last_report_s = now_s;
+        let summary = self.summary();
+        self.since_report_s.clear();
+        Some(summary)
     }
 
-    /// The `q`-quantile (0..=1, nearest rank) of the recent frames, in s.
+    /// The `q`-quantile (0..=1, nearest rank) of the frames since the last
+    /// summary, in s.
     pub fn quantile_s(&self, q: f64) -> f64 {
-        if self.recent_s.is_empty() {
+        if self.since_report_s.is_empty() {
             return 0.0;
         }
-        let mut sorted: Vec<f64> = self.recent_s.iter().copied().collect();
+        let mut sorted = self.since_report_s.clone();
         sorted.sort_by(f64::total_cmp);
         let rank = (q.clamp(0.0, 1.0) * sorted.len() as f64).ceil() as usize;
         sorted[rank.saturating_sub(1).min(sorted.len() - 1)]
     }
 
-    /// `"frame logic: p50 0.41 ms, p99 2.80 ms over the last 600 frames"`.
+    /// `"frame logic: p50 0.41 ms, p99 2.80 ms, max 3.10 ms over 300 frames"`.
     pub fn summary(&self) -> String {
         format!(
-            "{REPORT_PREFIX} p50 {:.2} ms, p99 {:.2} ms over the last {} frames",
+            "{REPORT_PREFIX} p50 {:.2} ms, p99 {:.2} ms, max {:.2} ms over {} frames",
             1e3 * self.quantile_s(0.5),
             1e3 * self.quantile_s(0.99),
-            self.recent_s.len()
+            1e3 * self.quantile_s(1.0),
+            self.since_report_s.len()
         )
     }
 }
@@ -72,21 +77,21 @@ mod tests {
     use super::*;
 
     #[test]
-    fn quantiles_are_nearest_ranks_of_the_window() {
+    fn quantiles_are_nearest_ranks_of_the_frames_since_the_last_summary() {
         let mut stats = FrameStats::default();
         assert_eq!(stats.quantile_s(0.5), 0.0);
-        // 1, 2, ..., 100 ms.
+        // 1, 2, ..., 100 ms within the first period.
         for k in 1..=100 {
-            assert!(stats.record(k as f64 * 1e-3, 0.0).is_none());
+            assert!(stats.record(k as f64 * 1e-3, 1.0).is_none());
         }
         assert!((stats.quantile_s(0.5) - 0.050).abs() < 1e-12);
         assert!((stats.quantile_s(0.99) - 0.099).abs() < 1e-12);
         assert!((stats.quantile_s(1.0) - 0.100).abs() < 1e-12);
-        // The window forgets the oldest frames.
-        for _ in 0..WINDOW {
-            stats.record(5e-3, 0.0);
-        }
-        assert!((stats.quantile_s(0.99) - 5e-3).abs() < 1e-12);
+        let summary = stats.record(5e-3, REPORT_EVERY_S).unwrap();
+        assert!(summary.ends_with("max 100.00 ms over 101 frames"), "{summary}");
+        // The next period starts empty.
+        stats.record(2e-3, REPORT_EVERY_S + 1.0);
+        assert!((stats.quantile_s(1.0) - 2e-3).abs() < 1e-12);
     }
 
     #[test]
@@ -97,8 +102,6 @@ mod tests {
             .filter(|&k| stats.record(1e-3, f64::from(k) * 0.1).is_some())
             .count();
         assert_eq!(due, 2);
-        assert!(stats
-            .summary()
-            .starts_with("frame logic: p50 1.00 ms, p99 1.00 ms"));
+        assert!(stats.summary().starts_with("frame logic: p50 1.00 ms, p99 1.00 ms"));
     }
 }

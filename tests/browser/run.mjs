@@ -212,7 +212,8 @@ async function main() {
     // 5. The frame budget: the Cargo delivery panel learns three thetas, plans
     // four policies (Discrete's decisions take thousands of samples) and
     // animates them at a fifth of real time, for FRAME_SECONDS; the lab logs
-    // its own work per frame (p50, p99 over the last 600 frames) every 5 s.
+    // its own work per frame (p50, p99, max of the frames since the last
+    // report) every 5 s.
     await page.goto(`${base}${BLANK.slice(1)}`);
     await page.evaluate((state) => localStorage.setItem("cafvi-lab", state), JSON.stringify({
       version: 1,
@@ -225,14 +226,23 @@ async function main() {
     await page.waitForTimeout(FRAME_SECONDS * 1000);
     await page.screenshot({ path: join(OUT, "05-cargo-after-frame-budget.png") });
     checkNoErrors("while learning and animating");
+    // The first report holds the start-up (the page's first frames); it is
+    // printed but not judged.
     const reports = log.filter((line) => line.includes(FRAME_PREFIX)).slice(reportsBefore);
-    if (reports.length === 0) fail(`no "${FRAME_PREFIX}" report in ${FRAME_SECONDS} s of learning and animation`);
+    if (reports.length < 2) fail(`${reports.length} "${FRAME_PREFIX}" reports in ${FRAME_SECONDS} s of learning and animation, expected 2 or more`);
     const frame = reports.map((line) => {
-      const m = line.match(/p50 ([0-9.]+) ms, p99 ([0-9.]+) ms/);
-      return m ? { p50: Number(m[1]), p99: Number(m[2]) } : fail(`unreadable report ${line}`);
+      const m = line.match(/p50 ([0-9.]+) ms, p99 ([0-9.]+) ms, max ([0-9.]+) ms over ([0-9]+) frames/);
+      return m
+        ? { p50: Number(m[1]), p99: Number(m[2]), max: Number(m[3]), frames: Number(m[4]) }
+        : fail(`unreadable report ${line}`);
     });
-    const worst = frame.reduce((a, b) => (b.p99 > a.p99 ? b : a));
-    const frameLine = `frame logic in ${reports.length} reports (each over the last <= 600 frames): worst p50 ${Math.max(...frame.map((f) => f.p50)).toFixed(2)} ms, worst p99 ${worst.p99.toFixed(2)} ms`;
+    const judged = frame.slice(1);
+    const worst = judged.reduce((a, b) => (b.p99 > a.p99 ? b : a));
+    const frames = judged.reduce((n, f) => n + f.frames, 0);
+    const frameLine =
+      `frame logic over ${frames} frames in ${judged.length} periods of 5 s after start-up: ` +
+      `worst p50 ${Math.max(...judged.map((f) => f.p50)).toFixed(2)} ms, worst p99 ${worst.p99.toFixed(2)} ms, ` +
+      `max ${Math.max(...judged.map((f) => f.max)).toFixed(2)} ms (start-up period: p99 ${frame[0].p99.toFixed(2)} ms)`;
     writeFileSync(join(OUT, "frame_logic.json"), JSON.stringify({
       line: frameLine,
       what: `the Cargo delivery panel learning and animating four policies for ${FRAME_SECONDS} s`,
