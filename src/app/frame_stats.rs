@@ -88,7 +88,10 @@ mod tests {
         assert!((stats.quantile_s(0.99) - 0.099).abs() < 1e-12);
         assert!((stats.quantile_s(1.0) - 0.100).abs() < 1e-12);
         let summary = stats.record(5e-3, REPORT_EVERY_S).unwrap();
-        assert!(summary.ends_with("max 100.00 ms over 101 frames"), "{summary}");
+        assert!(
+            summary.ends_with("max 100.00 ms over 101 frames"),
+            "{summary}"
+        );
         // The next period starts empty.
         stats.record(2e-3, REPORT_EVERY_S + 1.0);
         assert!((stats.quantile_s(1.0) - 2e-3).abs() < 1e-12);
@@ -102,6 +105,8 @@ mod tests {
             .filter(|&k| stats.record(1e-3, f64::from(k) * 0.1).is_some())
             .count();
         assert_eq!(due, 2);
-        assert!(stats.summary().starts_with("frame logic: p50 1.00 ms, p99 1.00 ms"));
+        assert!(stats
+            .summary()
+            .starts_with("frame logic: p50 1.00 ms, p99 1.00 ms"));
     }
 }
