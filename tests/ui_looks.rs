@@ -64,3 +64,19 @@ fn every_panel_at_desktop_and_phone_size() {
         }
     }
 }
+
+#[test]
+fn a_long_note_wraps_on_a_phone_and_can_be_dismissed() {
+    let mut harness = open("#learner?learn.gamma=2", [390.0, 844.0]);
+    let note = harness.get_by_label_contains("learn.gamma=2 ignored");
+    let rect = note.rect();
+    assert!(
+        rect.max.x <= 390.0,
+        "the note runs off the screen: {rect:?}"
+    );
+    harness.get_by_label("Dismiss").click();
+    harness.run_steps(2);
+    assert!(harness
+        .query_by_label_contains("learn.gamma=2 ignored")
+        .is_none());
+}

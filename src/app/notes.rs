@@ -33,7 +33,8 @@ impl Notes {
         let colour = ui.visuals().warn_fg_color;
         let mut dismissed = None;
         for (index, message) in self.messages.iter().enumerate() {
-            ui.horizontal(|ui| {
+            // Wrapped, so that a long note and its button fit a phone.
+            ui.horizontal_wrapped(|ui| {
                 ui.colored_label(colour, format!("Note: {message}"));
                 if ui.small_button("Dismiss").clicked() {
                     dismissed = Some(index);
