@@ -228,7 +228,9 @@ function main() {
     p("## The frame budget");
     p();
     p(`The lab's own work per frame in headless Chromium (\`node tests/browser/run.mjs dist\`, ${run.frame_logic.what}):`);
-    p(`${run.frame_logic.line}. Goal (issue 7): p99 <= 4 ms.`);
+    const judged = run.frame_logic.reports.slice(1);
+    const worstP99 = Math.max(...judged.map((r) => r.p99));
+    p(`${run.frame_logic.line}. Goal (issue 7): p99 <= 4 ms: ${verdict(worstP99 <= 4)}.`);
     p();
   }
 
