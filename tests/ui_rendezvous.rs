@@ -1,11 +1,13 @@
 //! The Rendezvous panel driven through egui_kittest: Convex Sum learns and
 //! plans live, playback advances, HOOT and Discrete plan on request,
-//! changing N re-learns, and N = 0 is refused with the core's reason.
+//! process noise set while playing replans from the playback time, changing
+//! N re-learns, and N = 0 is refused with the core's reason.
 //!
 //! Run with `cargo test --features ui-tests --test ui_rendezvous`.
 #![cfg(feature = "gui")]
 
 use cafvi_lab::app::{panels, LabApp, StartUp};
+use egui::accesskit::Role;
 use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
 use std::time::{Duration, Instant};
@@ -135,6 +137,36 @@ fn learns_plans_plays_relearns_and_refuses_zero_vehicles() {
             .save(path.replace(".png", "_grids.png"))
             .expect("the screenshot is written");
     }
+    // Beyond the paper: process noise set while playing replans every plan
+    // from the playback time (what was flown is kept, playback goes on).
+    let before = playback_time(&harness);
+    harness
+        .get_by_role_and_label(Role::Slider, "process noise sd")
+        .click();
+    harness.step();
+    assert!(
+        has_label_starting(&harness, "Convex Sum: planning"),
+        "{:?}",
+        labels(&harness)
+    );
+    let start = Instant::now();
+    while has_label_starting(&harness, "Convex Sum: planning") {
+        assert!(
+            start.elapsed() < Duration::from_secs(120),
+            "still replanning"
+        );
+        harness.step();
+    }
+    assert!(
+        has_label_starting(&harness, "Convex Sum: met after")
+            || has_label_starting(&harness, "Convex Sum: did not meet"),
+        "{:?}",
+        labels(&harness)
+    );
+    assert!(
+        playback_time(&harness) >= before,
+        "the replan rewound playback"
+    );
     // N = 2 re-learns: d_u = 8, the grids are skipped.
     nudge_slider(&mut harness, "aerial vehicles N", 1);
     assert!(

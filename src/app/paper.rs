@@ -112,8 +112,9 @@ const METHOD: [(&str, &str, &str); 7] = [
         "Combining the axes (eq. 13-15)",
         "Manhattan maximises along the axes in turn, each from the point found so far. Convex \
          Sum averages the independent axis maxima with weights λ_i = 1/d_u. Axial Sum takes \
-         whichever of Convex Sum and the plain sum has the higher Q. A decision costs 3 d_u + 1 \
-         samples, where a grid of 13 points per axis costs 13^d_u.",
+         whichever of Convex Sum and the plain sum has the higher Q. A decision costs at most \
+         3 d_u + 1 samples (Manhattan; Convex Sum 2 d_u + 2), where a grid of 13 points per \
+         axis costs 13^d_u.",
         "Convex Sum: u = Σ_i λ_i û_i e_i",
     ),
     (

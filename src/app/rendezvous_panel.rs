@@ -5,7 +5,10 @@
 //! that theta ([`crate::experiment::rendezvous`]); the plans play in a top
 //! view and a 3-D view ([`super::rendezvous_scene`]) with trails, the
 //! meeting point and swing indicators, beside Fig. 9c's accumulated reward.
-//! Changing N, M or the robots' acceleration limit re-learns.
+//! Changing N, M or the robots' acceleration limit re-learns. Beyond the
+//! paper: process noise and robots slower or faster than the model learned
+//! with ([`Disturbance`]) replan live from the playback time, with the
+//! regression axis maximum under noise.
 
 use super::fields::{refusal_ui, u64_field_ui};
 use super::frame_stats::WORK_BUDGET;
@@ -16,9 +19,14 @@ use super::timed_learner::TimedLearner;
 use super::{Nav, Panel, RunCommand};
 use crate::experiment::rendezvous::{fraction_along, RendezvousExperimentParams};
 use crate::learn::Learner;
-use crate::policy::PolicyKind;
+use crate::policy::{PolicyError, PolicyKind};
+use crate::system::noise::NoiseModel;
+use crate::system::plant::ModelPlant;
+use crate::system::rendezvous::RendezvousSystem;
+use crate::system::ControlAffine as _;
 use crate::task::rendezvous::{accumulated_reward, RendezvousMetrics, RendezvousTask};
 use crate::task::rollout::Rollout;
+use crate::task::Task as _;
 use egui_plot::{Legend, Line, Plot, PlotPoints};
 use web_time::Instant;
 
@@ -42,6 +50,53 @@ enum Stage {
     Stopped(String),
 }
 
+/// Beyond the paper: what the plans fly through that learning did not see.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+struct Disturbance {
+    /// Process noise, sd per state component and step (SI units).
+    process_noise: f64,
+    /// The robots' true acceleration limit as a multiple of the one learned with.
+    robot_accel_scale: f64,
+    /// Samples per axis for the regression axis maximum under noise.
+    axis_samples: usize,
+}
+
+impl Default for Disturbance {
+    fn default() -> Self {
+        Self {
+            process_noise: 0.0,
+            robot_accel_scale: 1.0,
+            axis_samples: 7,
+        }
+    }
+}
+
+impl Disturbance {
+    /// Why not, for values a URL or a stored file gave beyond the sliders.
+    fn problem(&self) -> Option<String> {
+        if !(0.0..=0.01).contains(&self.process_noise) {
+            return Some(format!(
+                "process noise must be in [0, 0.01], got {}",
+                self.process_noise
+            ));
+        }
+        if !(0.25..=4.0).contains(&self.robot_accel_scale) {
+            return Some(format!(
+                "the robots' true accel must be 0.25 to 4 times the learned, got {}",
+                self.robot_accel_scale
+            ));
+        }
+        if !(3..=21).contains(&self.axis_samples) {
+            return Some(format!(
+                "axis samples k must be in [3, 21], got {}",
+                self.axis_samples
+            ));
+        }
+        None
+    }
+}
+
 /// The panel's settings as kept between starts and in the URL hash
 /// (`#rendezvous?vehicles=2&robots=1`).
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -52,6 +107,7 @@ struct RendezvousSettings {
     robot_accel_m_s2: f64,
     seed: u64,
     include_grids: bool,
+    disturbance: Disturbance,
 }
 
 impl Default for RendezvousSettings {
@@ -62,6 +118,7 @@ impl Default for RendezvousSettings {
             robot_accel_m_s2: 1.0,
             seed: 0,
             include_grids: false,
+            disturbance: Disturbance::default(),
         }
     }
 }
@@ -73,6 +130,7 @@ pub struct RendezvousPanel {
     robot_accel_m_s2: f64,
     seed: u64,
     include_grids: bool,
+    disturbance: Disturbance,
     params: RendezvousExperimentParams,
     task: Option<RendezvousTask>,
     stage: Stage,
@@ -93,6 +151,7 @@ impl Default for RendezvousPanel {
             robot_accel_m_s2: 1.0,
             seed: 0,
             include_grids: false,
+            disturbance: Disturbance::default(),
             params: RendezvousExperimentParams::default(),
             task: None,
             stage: Stage::Stopped(String::new()),
@@ -149,7 +208,9 @@ impl RendezvousPanel {
 
     /// Starts the plans once theta is learned.
     fn start_plans(&mut self, theta: Vec<f64>) {
-        let Some(task) = &self.task else { return };
+        if self.task.is_none() {
+            return;
+        }
         self.theta = theta;
         self.plans.clear();
         self.skipped.clear();
@@ -166,14 +227,7 @@ impl RendezvousPanel {
                 self.skipped.push(reason);
                 continue;
             }
-            match Rollout::new(
-                task.clone(),
-                self.params.policy(kind),
-                self.theta.clone(),
-                task.start_state(),
-                self.params.rollout.clone(),
-                self.seed,
-            ) {
+            match self.rollout(kind, None) {
                 Ok(rollout) => self.plans.push(Plan {
                     kind,
                     rollout,
@@ -183,6 +237,67 @@ impl RendezvousPanel {
             }
         }
         self.stage = Stage::Planned;
+    }
+
+    /// A rollout of `kind` with the learned theta through the disturbances,
+    /// from the start or continuing the first `rows` of `previous`.
+    fn rollout(
+        &self,
+        kind: PolicyKind,
+        previous: Option<(&crate::task::rollout::Trajectory, usize)>,
+    ) -> Result<Rollout<RendezvousTask>, PolicyError> {
+        let task = self
+            .task
+            .as_ref()
+            .ok_or_else(|| PolicyError("no task".into()))?;
+        let d = self.disturbance;
+        let mut policy = self.params.policy(kind);
+        if d.process_noise > 0.0 {
+            policy.params.axis_samples = d.axis_samples;
+        }
+        let mut rollout = Rollout::new(
+            task.clone(),
+            policy,
+            self.theta.clone(),
+            task.start_state(),
+            self.params.rollout.clone(),
+            self.seed,
+        )?;
+        let d_x = task.system().state_dim();
+        rollout.set_noise(NoiseModel::uniform(d_x, d.process_noise, 0.0), self.seed)?;
+        if d.robot_accel_scale != 1.0 {
+            let mut model = self.params.task.model.clone();
+            model.robot_input_bound_m_s2 *= d.robot_accel_scale;
+            for bound in &mut model.robot_input_bounds_m_s2 {
+                *bound *= d.robot_accel_scale;
+            }
+            rollout.set_plant(Some(Box::new(ModelPlant(RendezvousSystem::new(model)?))));
+        }
+        if let Some((trajectory, rows)) = previous {
+            rollout.resume_from(trajectory, rows)?;
+        }
+        Ok(rollout)
+    }
+
+    /// The disturbances changed: every plan continues from the playback
+    /// time through the new ones (what was flown so far is kept).
+    fn replan_disturbed(&mut self) {
+        if !matches!(self.stage, Stage::Planned) {
+            return;
+        }
+        let dt_s = self.task.as_ref().map_or(0.02, |t| t.system().dt_s());
+        let rows = (self.t_s / dt_s).floor() as usize + 1;
+        let mut plans = std::mem::take(&mut self.plans);
+        for plan in &mut plans {
+            match self.rollout(plan.kind, Some((plan.rollout.trajectory(), rows))) {
+                Ok(rollout) => plan.rollout = rollout,
+                Err(e) => {
+                    self.stage = Stage::Stopped(format!("{}: {}", plan.kind.label(), e.0));
+                    return;
+                }
+            }
+        }
+        self.plans = plans;
     }
 
     /// The plans (for tests).
@@ -370,6 +485,9 @@ impl Panel for RendezvousPanel {
         if changed {
             self.restart();
         }
+        if disturbance_ui(ui, &mut self.disturbance) {
+            self.replan_disturbed();
+        }
         ui.horizontal(|ui| {
             if ui.button("Re-learn").clicked() {
                 self.restart();
@@ -395,6 +513,7 @@ impl Panel for RendezvousPanel {
             robot_accel_m_s2: self.robot_accel_m_s2,
             seed: self.seed,
             include_grids: self.include_grids,
+            disturbance: self.disturbance,
         })
         .ok()
     }
@@ -402,6 +521,8 @@ impl Panel for RendezvousPanel {
     fn load_settings(&mut self, settings: serde_json::Value) -> Result<(), String> {
         let s: RendezvousSettings = serde_json::from_value(settings).map_err(|e| e.to_string())?;
         self.include_grids = s.include_grids;
+        let disturbed = self.disturbance != s.disturbance;
+        self.disturbance = s.disturbance;
         let changed = (self.vehicles, self.robots, self.robot_accel_m_s2, self.seed)
             != (s.vehicles, s.robots, s.robot_accel_m_s2, s.seed);
         self.vehicles = s.vehicles;
@@ -410,6 +531,8 @@ impl Panel for RendezvousPanel {
         self.seed = s.seed;
         if changed {
             self.restart();
+        } else if disturbed {
+            self.replan_disturbed();
         }
         Ok(())
     }
@@ -432,7 +555,7 @@ impl Panel for RendezvousPanel {
                 self.robot_accel_m_s2
             ));
         }
-        None
+        self.disturbance.problem()
     }
 
     fn run_command(&mut self, command: RunCommand) -> bool {
@@ -472,4 +595,34 @@ impl Panel for RendezvousPanel {
         });
         self.reward_plot_ui(ui);
     }
+}
+
+/// The disturbance sliders; returns whether one changed.
+fn disturbance_ui(ui: &mut egui::Ui, d: &mut Disturbance) -> bool {
+    ui.separator();
+    ui.strong("Disturbances (beyond the paper)");
+    ui.small("applied from the playback time on; theta stays the one learned without them");
+    let mut changed = false;
+    changed |= ui
+        .add(
+            egui::Slider::new(&mut d.process_noise, 0.0..=0.01)
+                .logarithmic(true)
+                .text("process noise sd"),
+        )
+        .changed();
+    changed |= ui
+        .add(
+            egui::Slider::new(&mut d.robot_accel_scale, 0.25..=4.0)
+                .logarithmic(true)
+                .text("robots' true accel (x learned)"),
+        )
+        .changed();
+    changed |= ui
+        .add(egui::Slider::new(&mut d.axis_samples, 3..=21).text("axis samples k under noise"))
+        .changed();
+    if ui.button("No disturbances").clicked() {
+        *d = Disturbance::default();
+        changed = true;
+    }
+    changed
 }
