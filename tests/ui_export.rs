@@ -5,7 +5,7 @@
 //!
 //! Run with `cargo test --features ui-tests --test ui_export`.
 
-use cafvi_lab::app::{panels, LabApp, StartUp};
+use cafvi_lab::app::LabApp;
 use cafvi_lab::table::Table;
 use egui::Key;
 use egui_kittest::kittest::Queryable;
@@ -26,17 +26,11 @@ fn export_dir() -> &'static PathBuf {
     })
 }
 
+mod support;
+
 fn open(hash: &str) -> Harness<'static, LabApp> {
     export_dir();
-    let start = StartUp {
-        url_hash: Some(hash.to_owned()),
-        ..StartUp::default()
-    };
-    let mut harness = Harness::builder()
-        .with_size([1280.0, 900.0])
-        .with_pixels_per_point(1.0)
-        .wgpu()
-        .build_eframe(move |_cc| LabApp::from_start(panels(), start));
+    let mut harness = support::lab_at(hash, [1280.0, 900.0]);
     harness.run_steps(2);
     harness
 }

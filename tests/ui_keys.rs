@@ -6,24 +6,18 @@
 //!
 //! Run with `cargo test --features ui-tests --test ui_keys`.
 
-use cafvi_lab::app::{panels, LabApp, StartUp};
+use cafvi_lab::app::LabApp;
 use egui::accesskit::Role;
 use egui::Key;
-use egui_kittest::kittest::{NodeT, Queryable};
+use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 
 const HELP_TITLE: &str = "Help: keys and links";
 
+mod support;
+
 fn open(hash: &str) -> Harness<'static, LabApp> {
-    let start = StartUp {
-        url_hash: Some(hash.to_owned()),
-        ..StartUp::default()
-    };
-    let mut harness = Harness::builder()
-        .with_size([1280.0, 800.0])
-        .with_pixels_per_point(1.0)
-        .wgpu()
-        .build_eframe(move |_cc| LabApp::from_start(panels(), start));
+    let mut harness = support::lab_at(hash, [1280.0, 800.0]);
     harness.run_steps(2);
     harness
 }
@@ -35,20 +29,7 @@ fn press(harness: &mut Harness<'_, LabApp>, key: Key) {
 
 /// The iteration count shown ("Iteration 12 / 300").
 fn iteration(harness: &Harness<'_, LabApp>) -> usize {
-    let label = harness
-        .root()
-        .children_recursive()
-        .filter_map(|node| {
-            let node = node.accesskit_node();
-            node.label().or_else(|| node.value()).map(|l| l.to_string())
-        })
-        .find(|l| l.starts_with("Iteration "))
-        .expect("an iteration label");
-    label["Iteration ".len()..]
-        .split(" / ")
-        .next()
-        .and_then(|n| n.parse().ok())
-        .unwrap_or_else(|| panic!("unreadable {label:?}"))
+    support::number_after(harness, "Iteration ", " / ") as usize
 }
 
 fn help_shown(harness: &Harness<'_, LabApp>) -> bool {

@@ -13,66 +13,32 @@ use cafvi_lab::learn::LearnStatus;
 use cafvi_lab::policy::PolicyKind;
 use cafvi_lab::task::cargo::CargoTaskParams;
 use egui::accesskit::Role;
-use egui_kittest::kittest::{NodeT, Queryable};
+use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 
+mod support;
+use support::{lab, label_starting, labels, number_after};
+
 fn harness_with(panels: Vec<Box<dyn Panel>>, start: StartUp) -> Harness<'static, LabApp> {
-    let mut harness = Harness::builder()
-        .with_size([1280.0, 900.0])
-        .with_pixels_per_point(1.0)
-        .wgpu()
-        .build_eframe(move |_cc| LabApp::from_start(panels, start));
+    let mut harness = lab(panels, start, [1280.0, 900.0]);
     harness.step();
     harness
 }
 
 fn open(hash: &str) -> Harness<'static, LabApp> {
-    let start = StartUp {
-        url_hash: Some(hash.to_owned()),
-        ..StartUp::default()
-    };
-    harness_with(panels(), start)
-}
-
-/// Every accessible label or text (a plain label's text is its value), in
-/// the order drawn.
-fn labels(harness: &Harness<'_, LabApp>) -> Vec<String> {
+    let mut harness = support::lab_at(hash, [1280.0, 900.0]);
+    harness.step();
     harness
-        .root()
-        .children_recursive()
-        .filter_map(|node| {
-            let node = node.accesskit_node();
-            node.label().or_else(|| node.value()).map(|l| l.to_string())
-        })
-        .collect()
-}
-
-/// The first label starting with `prefix`.
-fn label_starting(harness: &Harness<'_, LabApp>, prefix: &str) -> String {
-    labels(harness)
-        .into_iter()
-        .find(|l| l.starts_with(prefix))
-        .unwrap_or_else(|| panic!("no label starts with {prefix:?}"))
 }
 
 /// The iteration count shown ("Iteration 12 / 300").
 fn iteration(harness: &Harness<'_, LabApp>) -> usize {
-    let label = label_starting(harness, "Iteration ");
-    label["Iteration ".len()..]
-        .split(" / ")
-        .next()
-        .and_then(|n| n.parse().ok())
-        .unwrap_or_else(|| panic!("unreadable iteration count {label:?}"))
+    number_after(harness, "Iteration ", " / ") as usize
 }
 
 /// The playback time shown ("t = 1.23 s of 9.61 s").
 fn playback_time(harness: &Harness<'_, LabApp>) -> f64 {
-    let label = label_starting(harness, "t = ");
-    label["t = ".len()..]
-        .split(' ')
-        .next()
-        .and_then(|n| n.parse().ok())
-        .unwrap_or_else(|| panic!("unreadable time {label:?}"))
+    number_after(harness, "t = ", " ")
 }
 
 fn click(harness: &mut Harness<'_, LabApp>, label: &str) {

@@ -6,39 +6,19 @@
 //! Run with `cargo test --features ui-tests --test ui_rendezvous`.
 #![cfg(feature = "gui")]
 
-use cafvi_lab::app::{panels, LabApp, StartUp};
+use cafvi_lab::app::LabApp;
 use egui::accesskit::Role;
-use egui_kittest::kittest::{NodeT, Queryable};
+use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 use std::time::{Duration, Instant};
 
+mod support;
+use support::{has_label_starting, labels, number_after};
+
 fn open() -> Harness<'static, LabApp> {
-    let start = StartUp {
-        url_hash: Some("rendezvous".to_owned()),
-        ..StartUp::default()
-    };
-    let mut harness = Harness::builder()
-        .with_size([1400.0, 950.0])
-        .with_pixels_per_point(1.0)
-        .wgpu()
-        .build_eframe(move |_cc| LabApp::from_start(panels(), start));
+    let mut harness = support::lab_at("rendezvous", [1400.0, 950.0]);
     harness.step();
     harness
-}
-
-fn labels(harness: &Harness<'_, LabApp>) -> Vec<String> {
-    harness
-        .root()
-        .children_recursive()
-        .filter_map(|node| {
-            let node = node.accesskit_node();
-            node.label().or_else(|| node.value()).map(|l| l.to_string())
-        })
-        .collect()
-}
-
-fn has_label_starting(harness: &Harness<'_, LabApp>, prefix: &str) -> bool {
-    labels(harness).iter().any(|l| l.starts_with(prefix))
 }
 
 /// Steps frames until a label starts with `prefix`, or panics after `limit`.
@@ -55,15 +35,7 @@ fn step_until(harness: &mut Harness<'_, LabApp>, prefix: &str, limit: Duration) 
 }
 
 fn playback_time(harness: &Harness<'_, LabApp>) -> f64 {
-    let label = labels(harness)
-        .into_iter()
-        .find(|l| l.starts_with("t = "))
-        .expect("a playback time label");
-    label["t = ".len()..]
-        .split(' ')
-        .next()
-        .and_then(|n| n.parse().ok())
-        .unwrap_or_else(|| panic!("unreadable time {label:?}"))
+    number_after(harness, "t = ", " ")
 }
 
 /// Moves the slider labelled `label` by `steps` arrow presses (negative: left).

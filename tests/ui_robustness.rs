@@ -13,28 +13,16 @@ use cafvi_lab::app::{panels, CargoPanel, LabApp, Panel, StartUp};
 use cafvi_lab::learn::LearnStatus;
 use cafvi_lab::task::cargo::CargoTaskParams;
 use egui::accesskit::Role;
-use egui_kittest::kittest::{NodeT, Queryable};
+use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 
+mod support;
+use support::{labels, stored};
+
 fn harness_with(panels: Vec<Box<dyn Panel>>, start: StartUp) -> Harness<'static, LabApp> {
-    let mut harness = Harness::builder()
-        .with_size([1280.0, 900.0])
-        .with_pixels_per_point(1.0)
-        .wgpu()
-        .build_eframe(move |_cc| LabApp::from_start(panels, start));
+    let mut harness = support::lab(panels, start, [1280.0, 900.0]);
     harness.step();
     harness
-}
-
-fn labels(harness: &Harness<'_, LabApp>) -> Vec<String> {
-    harness
-        .root()
-        .children_recursive()
-        .filter_map(|node| {
-            let node = node.accesskit_node();
-            node.label().or_else(|| node.value()).map(|l| l.to_string())
-        })
-        .collect()
 }
 
 fn screenshot(harness: &mut Harness<'_, LabApp>, name: &str) {
@@ -43,15 +31,6 @@ fn screenshot(harness: &mut Harness<'_, LabApp>, name: &str) {
         image
             .save(std::path::Path::new(&dir).join(format!("{name}.png")))
             .expect("the screenshot is written");
-    }
-}
-
-fn stored(panel: &str, settings: &str) -> StartUp {
-    StartUp {
-        stored_state: Some(format!(
-            r#"{{"version": 1, "panel": "{panel}", "panels": {{"{panel}": {settings}}}}}"#
-        )),
-        url_hash: Some(panel.into()),
     }
 }
 
