@@ -6,7 +6,6 @@ use cafvi_lab::learn::LearnParams;
 use cafvi_lab::policy::PolicyKind;
 use cafvi_lab::task::cargo::CargoTask;
 use cafvi_lab::task::rollout::{Rollout, RolloutParams};
-use std::process::Command;
 
 fn refused(p: &CargoExperimentParams, needle: &str) {
     let err = p.validate().expect_err(needle);
@@ -127,18 +126,8 @@ fn planner_refuses_a_bad_theta_or_start() {
     .is_err());
 }
 
-/// Runs the CLI and returns (status, stdout, stderr).
-fn cafvi(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_cafvi"))
-        .args(args)
-        .output()
-        .expect("the cafvi binary runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod support;
+use support::cafvi;
 
 #[test]
 fn cli_refuses_bad_arguments_with_status_two_and_one_line() {

@@ -2,19 +2,8 @@
 //! rendezvous` (SPEC section 7): the contract's JSON and CSV columns, and
 //! bad input refused with status 2 and one line.
 
-use std::process::Command;
-
-fn cafvi(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_cafvi"))
-        .args(args)
-        .output()
-        .expect("the cafvi binary runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+mod support;
+use support::cafvi;
 
 #[test]
 fn bad_rendezvous_input_is_refused_with_status_two_and_one_line() {

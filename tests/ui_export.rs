@@ -30,7 +30,7 @@ mod support;
 
 fn open(hash: &str) -> Harness<'static, LabApp> {
     export_dir();
-    let mut harness = support::lab_at(hash, [1280.0, 900.0]);
+    let mut harness = support::ui::lab_at(hash, [1280.0, 900.0]);
     harness.run_steps(2);
     harness
 }

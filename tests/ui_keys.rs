@@ -17,7 +17,7 @@ const HELP_TITLE: &str = "Help: keys and links";
 mod support;
 
 fn open(hash: &str) -> Harness<'static, LabApp> {
-    let mut harness = support::lab_at(hash, [1280.0, 800.0]);
+    let mut harness = support::ui::lab_at(hash, [1280.0, 800.0]);
     harness.run_steps(2);
     harness
 }
@@ -29,7 +29,7 @@ fn press(harness: &mut Harness<'_, LabApp>, key: Key) {
 
 /// The iteration count shown ("Iteration 12 / 300").
 fn iteration(harness: &Harness<'_, LabApp>) -> usize {
-    support::number_after(harness, "Iteration ", " / ") as usize
+    support::ui::number_after(harness, "Iteration ", " / ") as usize
 }
 
 fn help_shown(harness: &Harness<'_, LabApp>) -> bool {

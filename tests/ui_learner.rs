@@ -17,7 +17,7 @@ use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 
 mod support;
-use support::{lab, label_starting, labels, number_after};
+use support::ui::{lab, label_starting, labels, number_after};
 
 fn harness_with(panels: Vec<Box<dyn Panel>>, start: StartUp) -> Harness<'static, LabApp> {
     let mut harness = lab(panels, start, [1280.0, 900.0]);
@@ -26,7 +26,7 @@ fn harness_with(panels: Vec<Box<dyn Panel>>, start: StartUp) -> Harness<'static,
 }
 
 fn open(hash: &str) -> Harness<'static, LabApp> {
-    let mut harness = support::lab_at(hash, [1280.0, 900.0]);
+    let mut harness = support::ui::lab_at(hash, [1280.0, 900.0]);
     harness.step();
     harness
 }

@@ -13,10 +13,10 @@ use egui_kittest::Harness;
 use std::time::{Duration, Instant};
 
 mod support;
-use support::{has_label_starting, labels, number_after};
+use support::ui::{has_label_starting, labels, number_after};
 
 fn open() -> Harness<'static, LabApp> {
-    let mut harness = support::lab_at("rendezvous", [1400.0, 950.0]);
+    let mut harness = support::ui::lab_at("rendezvous", [1400.0, 950.0]);
     harness.step();
     harness
 }

@@ -17,10 +17,10 @@ use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 
 mod support;
-use support::{labels, stored};
+use support::ui::{labels, stored};
 
 fn harness_with(panels: Vec<Box<dyn Panel>>, start: StartUp) -> Harness<'static, LabApp> {
-    let mut harness = support::lab(panels, start, [1280.0, 900.0]);
+    let mut harness = support::ui::lab(panels, start, [1280.0, 900.0]);
     harness.step();
     harness
 }
