@@ -171,3 +171,26 @@ fn the_valid_files_are_read_as_what_they_are() {
         Imported::Theta(_)
     ));
 }
+
+#[test]
+fn bad_rendezvous_disturbances_in_a_link_are_refused_with_a_note() {
+    for (value, wanted) in [
+        ("disturbance.process_noise=NaN", "disturbance.process_noise"),
+        ("disturbance.process_noise=5", "process noise must be in"),
+        ("disturbance.robot_accel_scale=1e300", "true accel"),
+        ("disturbance.axis_samples=2", "axis samples k"),
+    ] {
+        let app = LabApp::from_start(
+            panels(),
+            StartUp {
+                stored_state: None,
+                url_hash: Some(format!("#rendezvous?{value}")),
+            },
+        );
+        assert!(
+            app.notes().iter().any(|n| n.contains(wanted)),
+            "{value}: {:?}",
+            app.notes()
+        );
+    }
+}

@@ -17,7 +17,7 @@ use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 
 mod support;
-use support::ui::{lab, label_starting, labels, number_after};
+use support::ui::{lab, label_starting, labels, number_after, until_planned};
 
 fn harness_with(panels: Vec<Box<dyn Panel>>, start: StartUp) -> Harness<'static, LabApp> {
     let mut harness = lab(panels, start, [1280.0, 900.0]);
@@ -220,24 +220,10 @@ fn cargo_with(shared: SharedTheta) -> Harness<'static, LabApp> {
     h
 }
 
-/// Frames until nothing is being learned or planned.
-fn until_planned(h: &mut Harness<'_, LabApp>) {
-    for _ in 0..400 {
-        h.step();
-        let busy = labels(h)
-            .iter()
-            .any(|l| l.starts_with("Planning") || l.starts_with("Learning θ"));
-        if !busy {
-            return;
-        }
-    }
-    panic!("still planning after 400 frames");
-}
-
 #[test]
 fn the_cargo_panel_plays_pauses_and_scrubs_back() {
     let mut h = cargo_with(given(true));
-    until_planned(&mut h);
+    until_planned(&mut h, 400);
     let shown = labels(&h);
     assert!(
         shown.iter().any(|l| l == "yes"),
@@ -264,7 +250,7 @@ fn the_cargo_panel_plays_pauses_and_scrubs_back() {
 #[test]
 fn a_plan_with_a_non_viable_theta_is_labelled() {
     let mut h = cargo_with(given(false));
-    until_planned(&mut h);
+    until_planned(&mut h, 400);
     let shown = labels(&h);
     assert!(
         shown
@@ -328,7 +314,7 @@ fn divergence_is_shown_and_never_planned_with() {
         learned.viable = false;
     }
     let mut h = cargo_with(shared);
-    until_planned(&mut h);
+    until_planned(&mut h, 400);
     let shown = labels(&h);
     assert!(
         shown.iter().any(|l| l.contains("diverged: not planned")),
@@ -345,7 +331,7 @@ fn the_learners_theta_is_planned_with_in_the_cargo_panel() {
     assert_eq!(iteration(&h), 3);
     click(&mut h, "Plan with this θ in Cargo delivery »");
     h.step();
-    until_planned(&mut h);
+    until_planned(&mut h, 400);
     let shown = labels(&h);
     assert!(
         shown
@@ -414,7 +400,7 @@ fn the_cargo_panel_learns_its_own_theta_then_plans() {
         !shown.iter().any(|l| l.starts_with("Learning θ")),
         "theta is kept: {shown:?}"
     );
-    until_planned(&mut h);
+    until_planned(&mut h, 400);
     let mut shown = labels(&h);
     shown.dedup();
     assert!(
@@ -442,7 +428,7 @@ fn row_after(shown: &[String], policy: &str, k: usize) -> String {
 #[test]
 fn shift_dragging_in_the_view_moves_the_start() {
     let mut h = cargo_with(given(true));
-    until_planned(&mut h);
+    until_planned(&mut h, 400);
     assert!(labels(&h)
         .iter()
         .any(|l| l.starts_with("3.00 m from the goal")));

@@ -17,7 +17,7 @@ use egui_kittest::kittest::Queryable;
 use egui_kittest::Harness;
 
 mod support;
-use support::ui::{labels, stored};
+use support::ui::{labels, stored, until_planned};
 
 fn harness_with(panels: Vec<Box<dyn Panel>>, start: StartUp) -> Harness<'static, LabApp> {
     let mut harness = support::ui::lab(panels, start, [1280.0, 900.0]);
@@ -103,19 +103,6 @@ fn given() -> SharedTheta {
     }))
 }
 
-fn until_planned(h: &mut Harness<'_, LabApp>) {
-    for _ in 0..2000 {
-        h.step();
-        let busy = labels(h)
-            .iter()
-            .any(|l| l.starts_with("Planning") || l.starts_with("Learning θ"));
-        if !busy {
-            return;
-        }
-    }
-    panic!("still planning after 2000 frames");
-}
-
 /// The metrics table's cells (completed, times, distances, swings).
 fn verdicts(h: &Harness<'_, LabApp>) -> Vec<String> {
     labels(h)
@@ -137,7 +124,7 @@ fn the_cargo_sliders_replan_while_the_animation_plays() {
     let mut h = harness_with(vec![Box::new(CargoPanel::new(given()))], start);
     h.get_by_label("the Learner panel's θ").click();
     h.step();
-    until_planned(&mut h);
+    until_planned(&mut h, 2000);
     assert!(
         all_reach(verdicts(&h)),
         "noiseless plans reach the goal: {:?}",
@@ -165,7 +152,7 @@ fn the_cargo_sliders_replan_while_the_animation_plays() {
         h.query_by_label("Pause").is_some(),
         "the animation keeps playing"
     );
-    until_planned(&mut h);
+    until_planned(&mut h, 2000);
     let after = labels(&h);
     assert_ne!(before, after, "the metrics respond");
     assert!(
@@ -182,7 +169,7 @@ fn the_cargo_sliders_replan_while_the_animation_plays() {
     h.step();
     h.get_by_label("No disturbances").click();
     h.step();
-    until_planned(&mut h);
+    until_planned(&mut h, 2000);
     assert!(all_reach(verdicts(&h)), "{:?}", verdicts(&h));
     // The end of the plans, where the success markers are drawn.
     h.get_by_role_and_label(Role::Slider, "time")

@@ -50,6 +50,11 @@ enum Stage {
     Stopped(String),
 }
 
+/// The disturbance sliders' ranges, also what a URL or a stored file may set.
+const PROCESS_NOISE_RANGE: std::ops::RangeInclusive<f64> = 0.0..=0.01;
+const ACCEL_SCALE_RANGE: std::ops::RangeInclusive<f64> = 0.25..=4.0;
+const AXIS_SAMPLES_RANGE: std::ops::RangeInclusive<usize> = 3..=21;
+
 /// Beyond the paper: what the plans fly through that learning did not see.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default)]
@@ -75,21 +80,21 @@ impl Default for Disturbance {
 impl Disturbance {
     /// Why not, for values a URL or a stored file gave beyond the sliders.
     fn problem(&self) -> Option<String> {
-        if !(0.0..=0.01).contains(&self.process_noise) {
+        if !PROCESS_NOISE_RANGE.contains(&self.process_noise) {
             return Some(format!(
-                "process noise must be in [0, 0.01], got {}",
+                "process noise must be in {PROCESS_NOISE_RANGE:?}, got {}",
                 self.process_noise
             ));
         }
-        if !(0.25..=4.0).contains(&self.robot_accel_scale) {
+        if !ACCEL_SCALE_RANGE.contains(&self.robot_accel_scale) {
             return Some(format!(
-                "the robots' true accel must be 0.25 to 4 times the learned, got {}",
+                "the robots' true accel must be {ACCEL_SCALE_RANGE:?} times the learned, got {}",
                 self.robot_accel_scale
             ));
         }
-        if !(3..=21).contains(&self.axis_samples) {
+        if !AXIS_SAMPLES_RANGE.contains(&self.axis_samples) {
             return Some(format!(
-                "axis samples k must be in [3, 21], got {}",
+                "axis samples k must be in {AXIS_SAMPLES_RANGE:?}, got {}",
                 self.axis_samples
             ));
         }
@@ -605,20 +610,23 @@ fn disturbance_ui(ui: &mut egui::Ui, d: &mut Disturbance) -> bool {
     let mut changed = false;
     changed |= ui
         .add(
-            egui::Slider::new(&mut d.process_noise, 0.0..=0.01)
+            egui::Slider::new(&mut d.process_noise, PROCESS_NOISE_RANGE)
                 .logarithmic(true)
                 .text("process noise sd"),
         )
         .changed();
     changed |= ui
         .add(
-            egui::Slider::new(&mut d.robot_accel_scale, 0.25..=4.0)
+            egui::Slider::new(&mut d.robot_accel_scale, ACCEL_SCALE_RANGE)
                 .logarithmic(true)
                 .text("robots' true accel (x learned)"),
         )
         .changed();
     changed |= ui
-        .add(egui::Slider::new(&mut d.axis_samples, 3..=21).text("axis samples k under noise"))
+        .add(
+            egui::Slider::new(&mut d.axis_samples, AXIS_SAMPLES_RANGE)
+                .text("axis samples k under noise"),
+        )
         .changed();
     if ui.button("No disturbances").clicked() {
         *d = Disturbance::default();

@@ -74,3 +74,18 @@ pub fn number_after(harness: &Harness<'_, LabApp>, prefix: &str, end: &str) -> f
         .and_then(|n| n.parse().ok())
         .unwrap_or_else(|| panic!("unreadable number in {label:?}"))
 }
+
+/// Runs frames until nothing is being learned or planned (at most
+/// `max_frames`).
+pub fn until_planned(harness: &mut Harness<'_, LabApp>, max_frames: usize) {
+    for _ in 0..max_frames {
+        harness.step();
+        let busy = labels(harness)
+            .iter()
+            .any(|l| l.starts_with("Planning") || l.starts_with("Learning θ"));
+        if !busy {
+            return;
+        }
+    }
+    panic!("still planning after {max_frames} frames");
+}
