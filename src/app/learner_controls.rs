@@ -112,7 +112,7 @@ pub fn learner_controls_ui(ui: &mut egui::Ui, s: &mut LearnerSettings) {
     if !s.policy.is_axial() {
         ui.small(format!(
             "{} takes far more samples per decision than the axial policies: one iteration \
-             may take longer than a frame.",
+             spans many frames (its progress is shown).",
             s.policy.label()
         ));
     }
