@@ -1,6 +1,7 @@
 //! Beyond the paper: noise and model mismatch. Zero noise reproduces the
 //! deterministic learner and planner bit for bit; seeded noise repeats
-//! exactly; a plant that is the model itself changes nothing; learning
+//! exactly; a plant that is the model itself changes nothing (the cargo
+//! and the rendezvous plants with no disturbance included); learning
 //! under small noise stays viable on the cargo defaults.
 
 use cafvi_lab::experiment::cargo::{self, CargoExperimentParams};
@@ -213,6 +214,7 @@ fn a_rollout_resumed_from_its_own_prefix_repeats_the_rest() {
 fn the_rendezvous_task_runs_under_noise_and_on_another_plant() {
     use cafvi_lab::experiment::rendezvous::{self, RendezvousExperimentParams};
     use cafvi_lab::system::rendezvous::RendezvousSystem;
+    use cafvi_lab::system::rendezvous_plant::{RendezvousDisturbance, RendezvousPlant};
     use cafvi_lab::system::ControlAffine;
     use cafvi_lab::task::Task;
     let mut p = RendezvousExperimentParams::default();
@@ -261,4 +263,25 @@ fn the_rendezvous_task_runs_under_noise_and_on_another_plant() {
         .rows
         .iter()
         .all(|r| r.x.iter().all(|v| v.is_finite())));
+    // The rendezvous plant (the cargo plant's lag and gusts on each vehicle):
+    // with nothing on it is the model bit for bit; gusts, lag and a longer
+    // cable are seeded (they repeat) and change the flight.
+    let plant = |d: &RendezvousDisturbance| -> Option<Box<dyn Plant>> {
+        Some(Box::new(RendezvousPlant::new(&p.task.model, d).unwrap()))
+    };
+    let none = RendezvousDisturbance::default();
+    assert_eq!(rollout(NoiseModel::none(), plant(&none)), reference);
+    let disturbed = RendezvousDisturbance {
+        vehicle: CargoDisturbance {
+            actuator_lag_s: Some(0.05),
+            cable_length_m: Some(0.9),
+            ..CargoDisturbance::gusts(0.3)
+        },
+        ..RendezvousDisturbance::default()
+    };
+    let flown = rollout(NoiseModel::none(), plant(&disturbed));
+    assert_eq!(flown, rollout(NoiseModel::none(), plant(&disturbed)));
+    assert_ne!(flown.rows, reference.rows);
+    assert_ne!(flown.rows, mismatched.rows);
+    assert!(flown.rows.iter().all(|r| r.x.iter().all(|v| v.is_finite())));
 }

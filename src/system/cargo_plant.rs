@@ -112,11 +112,12 @@ impl CargoDisturbance {
     }
 }
 
-/// The cargo plant: the load model with other constants, an actuator lag
-/// and gusts (see the module documentation).
+/// One vehicle flown through an actuator lag and gusts: the lag's state,
+/// the current gusts and the RK4 substeps of one model step. The cargo
+/// plant ([`CargoPlant`]) flies one, the rendezvous plant
+/// ([`super::rendezvous_plant::RendezvousPlant`]) one per aerial vehicle.
 #[derive(Clone, Debug)]
-pub struct CargoPlant {
-    system: CargoSystem,
+pub struct DisturbedVehicle {
     lag_s: Option<f64>,
     gust_std_m_s2: [f64; 2],
     integrate: bool,
@@ -128,36 +129,31 @@ pub struct CargoPlant {
     gust: [[f64; INPUT_DIM]; 2],
 }
 
-impl CargoPlant {
-    /// The plant for a model of constants `model` under `disturbance`.
-    pub fn new(model: &CargoParams, disturbance: &CargoDisturbance) -> Result<Self, PolicyError> {
-        disturbance.validate()?;
-        let system = CargoSystem::new(disturbance.plant_params(model))?;
-        let dt = system.dt_s();
-        let by_rate = ((disturbance.integration_rate_hz * dt).round() as usize).max(1);
+impl DisturbedVehicle {
+    /// A vehicle whose model steps by `dt_s`, under a validated `disturbance`.
+    pub fn new(dt_s: f64, disturbance: &CargoDisturbance) -> Self {
+        let by_rate = ((disturbance.integration_rate_hz * dt_s).round() as usize).max(1);
         // RK4 on the lag is stable for h / tau below about 2.8; keep h <= tau / 2.
         let by_lag = disturbance
             .actuator_lag_s
-            .map_or(1, |lag| (2.0 * dt / lag).ceil() as usize);
+            .map_or(1, |lag| (2.0 * dt_s / lag).ceil() as usize);
         let substeps = by_rate.max(by_lag);
-        let integrate = disturbance.actuator_lag_s.is_some()
-            || disturbance.vehicle_gust_m_s2 > 0.0
-            || disturbance.load_gust_m_s2 > 0.0;
-        Ok(Self {
-            system,
+        Self {
             lag_s: disturbance.actuator_lag_s,
             gust_std_m_s2: [disturbance.vehicle_gust_m_s2, disturbance.load_gust_m_s2],
-            integrate,
+            integrate: disturbance.actuator_lag_s.is_some()
+                || disturbance.vehicle_gust_m_s2 > 0.0
+                || disturbance.load_gust_m_s2 > 0.0,
             substeps,
-            h_s: dt / substeps as f64,
+            h_s: dt_s / substeps as f64,
             accel: [0.0; INPUT_DIM],
             gust: [[0.0; INPUT_DIM]; 2],
-        })
+        }
     }
 
-    /// The plant's load model (its constants).
-    pub fn system(&self) -> &CargoSystem {
-        &self.system
+    /// Whether a lag or gusts are on (else the model's own step is exact).
+    pub fn integrates(&self) -> bool {
+        self.integrate
     }
 
     /// RK4 substeps per model step.
@@ -176,12 +172,13 @@ impl CargoPlant {
     }
 
     /// One classical RK4 substep of `[x, a]` under `command`: `dx/dt` from
-    /// the load model with the vehicle accelerating at `a + gust_vehicle`
-    /// and the load swinging under `a + gust_vehicle - gust_load`;
-    /// `da/dt = (command - a) / tau` (without a lag `a = command`).
-    pub fn substep(&mut self, command: &[f64], x: &mut [f64]) {
+    /// the load model `system` with the vehicle accelerating at
+    /// `a + gust_vehicle` and the load swinging under
+    /// `a + gust_vehicle - gust_load`; `da/dt = (command - a) / tau`
+    /// (without a lag `a = command`). `x` is the vehicle's cargo state.
+    pub fn substep(&mut self, system: &CargoSystem, command: &[f64], x: &mut [f64]) {
         const N: usize = STATE_DIM + INPUT_DIM;
-        let (system, lag_s, gust, h) = (&self.system, self.lag_s, &self.gust, self.h_s);
+        let (lag_s, gust, h) = (self.lag_s, &self.gust, self.h_s);
         let deriv = |z: &[f64; N]| -> [f64; N] {
             let mut out = [0.0; N];
             let a: [f64; INPUT_DIM] = std::array::from_fn(|k| match lag_s {
@@ -214,6 +211,59 @@ impl CargoPlant {
         x[..STATE_DIM].copy_from_slice(&z[..STATE_DIM]);
         self.accel.copy_from_slice(&z[STATE_DIM..]);
     }
+
+    /// One disturbed model step of the vehicle's cargo state `x` in place
+    /// under the (already saturated) `command`: new gusts, then the substeps.
+    pub fn advance(
+        &mut self,
+        system: &CargoSystem,
+        command: &[f64],
+        x: &mut [f64],
+        rng: &mut StdRng,
+    ) {
+        self.draw_gust(rng);
+        for _ in 0..self.substeps {
+            self.substep(system, command, x);
+        }
+    }
+}
+
+/// The cargo plant: the load model with other constants, an actuator lag
+/// and gusts (see the module documentation).
+#[derive(Clone, Debug)]
+pub struct CargoPlant {
+    system: CargoSystem,
+    vehicle: DisturbedVehicle,
+}
+
+impl CargoPlant {
+    /// The plant for a model of constants `model` under `disturbance`.
+    pub fn new(model: &CargoParams, disturbance: &CargoDisturbance) -> Result<Self, PolicyError> {
+        disturbance.validate()?;
+        let system = CargoSystem::new(disturbance.plant_params(model))?;
+        let vehicle = DisturbedVehicle::new(system.dt_s(), disturbance);
+        Ok(Self { system, vehicle })
+    }
+
+    /// The plant's load model (its constants).
+    pub fn system(&self) -> &CargoSystem {
+        &self.system
+    }
+
+    /// RK4 substeps per model step.
+    pub fn substeps(&self) -> usize {
+        self.vehicle.substeps()
+    }
+
+    /// Draws the gusts of the next model step ([`DisturbedVehicle::draw_gust`]).
+    pub fn draw_gust(&mut self, rng: &mut StdRng) {
+        self.vehicle.draw_gust(rng);
+    }
+
+    /// One RK4 substep ([`DisturbedVehicle::substep`]).
+    pub fn substep(&mut self, command: &[f64], x: &mut [f64]) {
+        self.vehicle.substep(&self.system, command, x);
+    }
 }
 
 impl Plant for CargoPlant {
@@ -221,15 +271,12 @@ impl Plant for CargoPlant {
         let bounds = self.system.input_bounds();
         let command: [f64; INPUT_DIM] =
             std::array::from_fn(|k| u[k].clamp(bounds.lower()[k], bounds.upper()[k]));
-        if !self.integrate {
+        if !self.vehicle.integrates() {
             self.system.step(x, &command, x_next);
             return;
         }
         x_next.copy_from_slice(x);
-        self.draw_gust(rng);
-        for _ in 0..self.substeps {
-            self.substep(&command, x_next);
-        }
+        self.vehicle.advance(&self.system, &command, x_next, rng);
     }
 }
 

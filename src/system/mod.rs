@@ -12,12 +12,14 @@
 //! - [`plant`]: the system a controller flies, when it is not its model.
 //! - [`cargo_plant`]: the cargo plant with lag, gusts and other constants.
 //! - [`rendezvous`]: `N` such vehicles and `M` ground robots (Sec. 4.3).
+//! - [`rendezvous_plant`]: the rendezvous plant, each vehicle disturbed as the cargo plant.
 
 pub mod cargo;
 pub mod cargo_plant;
 pub mod noise;
 pub mod plant;
 pub mod rendezvous;
+pub mod rendezvous_plant;
 
 use crate::policy::InputBox;
 
