@@ -377,6 +377,7 @@ impl<T: Task> Learner<T> {
         let n_s = self.states.prepared.len();
         let end = partial.done.saturating_add(max_decisions.max(1)).min(n_s);
         let mut x_next = vec![0.0; system.state_dim()];
+        let value = basis.bind(&self.theta);
         for s in partial.done..end {
             let prepared = &self.states.prepared[s];
             let process =
@@ -392,7 +393,7 @@ impl<T: Task> Learner<T> {
             system.step_prepared(prepared, &decision.u, &mut x_next);
             self.noise.perturb_process(&mut self.noise_rng, &mut x_next);
             self.samples += decision.samples + 1;
-            partial.targets[s] = self.states.rewards[s] + gamma * basis.value(&self.theta, &x_next);
+            partial.targets[s] = self.states.rewards[s] + gamma * value.value(&x_next);
         }
         partial.done = end;
         if end < n_s {

@@ -191,6 +191,25 @@ impl QuadraticBasis {
                 .sum::<f64>()
     }
 
+    /// `V = theta^T F` with `theta` fixed, for the many samples of one
+    /// decision (eq. 7).
+    pub fn bind<'a>(&'a self, theta: &'a [f64]) -> BoundValue<'a> {
+        let mut weights = [0.0; BOUND_DIM];
+        let n = self.diagonal.len();
+        let dense = n <= BOUND_DIM && self.diagonal.iter().enumerate().all(|(j, &(k, _))| j == k);
+        if dense {
+            for (w, &(_, i)) in weights.iter_mut().zip(&self.diagonal) {
+                *w = theta[i];
+            }
+        }
+        BoundValue {
+            basis: self,
+            theta,
+            weights,
+            dense_len: if dense { n } else { 0 },
+        }
+    }
+
     /// Eq. (7): `Lambda = A^T Theta A = sum_i theta_i A_i^T A_i`, so that
     /// `V(x) = x^T Lambda x`.
     pub fn lambda(&self, theta: &[f64]) -> DMatrix<f64> {
@@ -206,6 +225,46 @@ impl QuadraticBasis {
             }
         }
         lambda
+    }
+}
+
+/// State dimensions up to this bind theta into a stack array.
+const BOUND_DIM: usize = 32;
+
+/// Eq. (7) with theta fixed: where the block features cover `x_0, x_1, ...`
+/// in order, once each (the cargo basis), `theta_i` is laid out per state
+/// component so that `V(x) = sum_k w_k x_k^2` runs over two contiguous
+/// arrays. The terms and their order are those of
+/// [`QuadraticBasis::value`], so the two agree bit for bit.
+pub struct BoundValue<'a> {
+    basis: &'a QuadraticBasis,
+    theta: &'a [f64],
+    weights: [f64; BOUND_DIM],
+    /// How many leading components `weights` covers; 0 when the basis is
+    /// not of that form (then [`QuadraticBasis::value`] is used).
+    dense_len: usize,
+}
+
+impl BoundValue<'_> {
+    /// `V(x)`.
+    #[inline]
+    pub fn value(&self, x: &[f64]) -> f64 {
+        let n = self.dense_len;
+        if n == 0 {
+            return self.basis.value(self.theta, x);
+        }
+        let diagonal: f64 = self.weights[..n]
+            .iter()
+            .zip(&x[..n])
+            .map(|(w, v)| w * v * v)
+            .sum();
+        diagonal
+            + self
+                .basis
+                .general
+                .iter()
+                .map(|&i| self.theta[i] * self.basis.features[i].eval(x))
+                .sum::<f64>()
     }
 }
 
@@ -241,6 +300,41 @@ mod tests {
         assert!((quadratic - v).abs() < 1e-12, "{quadratic} vs {v}");
         assert!((v - (-2.0 * (0.09 + 1.44) - 0.5 * 1.69)).abs() < 1e-12);
         assert_eq!(basis.eval(&x).len(), 2);
+    }
+
+    #[test]
+    fn a_bound_value_agrees_bit_for_bit_with_value() {
+        use rand::{RngExt, SeedableRng};
+        let general = Feature {
+            name: "(x1-x2)^2".into(),
+            rows: vec![vec![(1, 1.0), (2, -1.0)]],
+        };
+        let bases = [
+            // Dense: blocks over x0.., in order (the cargo form), plus a general row.
+            vec![
+                Feature::block("a", 0..2),
+                Feature::block("b", 2..5),
+                general.clone(),
+            ],
+            // Not dense: blocks out of order, and a component left out.
+            vec![
+                Feature::block("b", 3..5),
+                Feature::block("a", 0..2),
+                general,
+            ],
+        ];
+        let mut rng = rand::rngs::StdRng::seed_from_u64(7);
+        for features in bases {
+            let basis = QuadraticBasis::new(features, 6);
+            for _ in 0..200 {
+                let theta: Vec<f64> = (0..basis.dim())
+                    .map(|_| rng.random_range(-9.0..1.0))
+                    .collect();
+                let x: Vec<f64> = (0..6).map(|_| rng.random_range(-5.0..5.0)).collect();
+                let bound = basis.bind(&theta);
+                assert_eq!(bound.value(&x).to_bits(), basis.value(&theta, &x).to_bits());
+            }
+        }
     }
 
     #[test]

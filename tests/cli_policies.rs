@@ -172,3 +172,19 @@ fn fig4_measures_axial_policies_up_to_the_largest_dimension() {
         assert!(r["decision_time_s"].as_f64().unwrap() > 0.0);
     }
 }
+
+#[test]
+fn a_closed_stdout_ends_cafvi_quietly_without_a_panic() {
+    // `cafvi table2 | head -1`: the reader goes away before cafvi writes.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_cafvi"))
+        .args(["table2"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("cafvi runs");
+    drop(child.stdout.take());
+    let out = child.wait_with_output().expect("cafvi ends");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+}

@@ -1,7 +1,7 @@
 //! The three axial policies of Theorem 3.4: Manhattan (13), Convex Sum (14)
 //! and Axial Sum (15). Each costs O(d_u) samples of Q.
 
-use super::axis::{axis_maximum_regression, AxisMaximum, MAX_AXIS_SAMPLES};
+use super::axis::{axis_maximum, axis_maximum_regression, AxisMaximum, MAX_AXIS_SAMPLES};
 use super::{InputBox, PolicyParams};
 
 /// The input chosen, `Q` there, and how many axes had no maximum.
@@ -11,7 +11,7 @@ pub type AxialChoice = (Vec<f64>, f64, usize);
 /// so): samples `Q(p + t_j e_i)` at the configured offsets (three, or `k`
 /// for the stochastic axis maximum).
 fn axis_through(
-    q: &mut dyn FnMut(&[f64]) -> f64,
+    q: &mut impl FnMut(&[f64]) -> f64,
     p: &mut [f64],
     i: usize,
     bounds: &InputBox,
@@ -19,20 +19,29 @@ fn axis_through(
     q_at_p: Option<f64>,
 ) -> AxisMaximum {
     let (lower, upper) = (bounds.lower()[i], bounds.upper()[i]);
+    let base = p[i];
+    let mut sample = |tj: f64| match q_at_p {
+        Some(v) if tj == 0.0 => v,
+        _ => {
+            p[i] = base + tj;
+            let v = q(p);
+            p[i] = base;
+            v
+        }
+    };
+    if params.axis_samples == 3 {
+        // The paper's three samples: eq. (12) itself, nothing on the heap or
+        // zeroed in the inner loop of every decision.
+        let t = params.axis_points(lower, upper);
+        let values = t.map(&mut sample);
+        return axis_maximum(t, values, lower, upper);
+    }
     let points = params.axis_sample_points(lower, upper);
     let t = points.as_slice();
-    let base = p[i];
     let mut values = [0.0; MAX_AXIS_SAMPLES];
     for (value, &tj) in values.iter_mut().zip(t) {
-        *value = match q_at_p {
-            Some(v) if tj == 0.0 => v,
-            _ => {
-                p[i] = base + tj;
-                q(p)
-            }
-        };
+        *value = sample(tj);
     }
-    p[i] = base;
     axis_maximum_regression(
         t,
         &values[..t.len()],
@@ -45,7 +54,7 @@ fn axis_through(
 /// Eq. (13), the Manhattan policy: axis `n` is maximised along the line
 /// through the point built from axes `1..n-1`.
 pub fn manhattan(
-    q: &mut dyn FnMut(&[f64]) -> f64,
+    q: &mut impl FnMut(&[f64]) -> f64,
     bounds: &InputBox,
     params: &PolicyParams,
 ) -> AxialChoice {
@@ -77,7 +86,7 @@ pub(crate) fn with_scratch<R>(d: usize, f: impl FnOnce(&mut [f64]) -> R) -> R {
 /// to `maxima`; returns how many axes had none. `Q(0)` is sampled once and
 /// shared between the axes when 0 is one of the sample points.
 fn axis_maxima_through_origin(
-    q: &mut dyn FnMut(&[f64]) -> f64,
+    q: &mut impl FnMut(&[f64]) -> f64,
     bounds: &InputBox,
     params: &PolicyParams,
     maxima: &mut [f64],
@@ -96,7 +105,7 @@ fn axis_maxima_through_origin(
 
 /// Eq. (14), the Convex Sum policy: `sum_i lambda_i e_i argmax Q_{x,i}^{(0)}`.
 pub fn convex_sum(
-    q: &mut dyn FnMut(&[f64]) -> f64,
+    q: &mut impl FnMut(&[f64]) -> f64,
     bounds: &InputBox,
     params: &PolicyParams,
 ) -> AxialChoice {
@@ -113,7 +122,7 @@ pub fn convex_sum(
 /// Eq. (15), the Axial Sum policy: Convex Sum, or the plain sum of the axis
 /// maxima `sum_i e_i argmax Q_{x,i}^{(0)}` where that is strictly better.
 pub fn axial_sum(
-    q: &mut dyn FnMut(&[f64]) -> f64,
+    q: &mut impl FnMut(&[f64]) -> f64,
     bounds: &InputBox,
     params: &PolicyParams,
 ) -> AxialChoice {

@@ -7,7 +7,7 @@ use super::InputBox;
 /// `[lower_i, upper_i]`, and Q there. Ties keep the first point in
 /// lexicographic order (the last axis varies fastest).
 fn best_on_grid(
-    q: &mut dyn FnMut(&[f64]) -> f64,
+    q: &mut impl FnMut(&[f64]) -> f64,
     lower: &[f64],
     upper: &[f64],
     points: usize,
@@ -49,7 +49,7 @@ fn best_on_grid(
 
 /// The Discrete greedy policy: brute force over `points^d_u` grid inputs.
 pub fn discrete(
-    q: &mut dyn FnMut(&[f64]) -> f64,
+    q: &mut impl FnMut(&[f64]) -> f64,
     bounds: &InputBox,
     points: usize,
 ) -> (Vec<f64>, f64) {
@@ -60,7 +60,7 @@ pub fn discrete(
 /// `points` values per axis; each level spans one tenth of the previous
 /// level's span, centred on the previous level's best input, clipped to U.
 pub fn hoot(
-    q: &mut dyn FnMut(&[f64]) -> f64,
+    q: &mut impl FnMut(&[f64]) -> f64,
     bounds: &InputBox,
     points: usize,
     levels: usize,

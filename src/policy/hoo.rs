@@ -93,7 +93,7 @@ impl Tree {
 /// Runs HOO for `budget` samples of Q (the last one evaluates the
 /// recommendation) and returns the recommended input and Q there.
 pub fn hoo(
-    q: &mut dyn FnMut(&[f64]) -> f64,
+    q: &mut impl FnMut(&[f64]) -> f64,
     bounds: &InputBox,
     budget: u64,
     rng: &mut StdRng,

@@ -477,7 +477,7 @@ impl Policy {
     /// dimension; `rng` is used by HOO only.
     pub fn decide(
         &self,
-        q: &mut dyn FnMut(&[f64]) -> f64,
+        q: &mut impl FnMut(&[f64]) -> f64,
         bounds: &InputBox,
         rng: &mut StdRng,
     ) -> Decision {

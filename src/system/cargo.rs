@@ -221,21 +221,25 @@ impl ControlAffine for CargoSystem {
     fn step_prepared(&self, prepared: &CargoPrepared, u: &[f64], x_next: &mut [f64]) {
         let dt = self.params.dt_s;
         let x = &prepared.x;
+        let u = [u[0], u[1], u[2]];
+        // Built on the stack and written once: one bounds check, not ten.
+        let mut next = [0.0; STATE_DIM];
         for k in 0..3 {
             // v' = v + dt u; p' = p + dt v + dt^2/2 u (exact for a constant u).
-            x_next[POSITION.start + k] =
+            next[POSITION.start + k] =
                 x[POSITION.start + k] + dt * x[VELOCITY.start + k] + 0.5 * dt * dt * u[k];
-            x_next[VELOCITY.start + k] = x[VELOCITY.start + k] + dt * u[k];
+            next[VELOCITY.start + k] = x[VELOCITY.start + k] + dt * u[k];
         }
-        let eta_dd = prepared.swing_acceleration(u);
+        let eta_dd = prepared.swing_acceleration(&u);
         for k in 0..2 {
             let (eta, eta_d) = (x[SWING.start + k], x[SWING_RATE.start + k]);
             let eta_d_next = eta_d + dt * eta_dd[k];
-            x_next[SWING_RATE.start + k] = eta_d_next;
-            x_next[SWING.start + k] = match self.params.swing_step {
+            next[SWING_RATE.start + k] = eta_d_next;
+            next[SWING.start + k] = match self.params.swing_step {
                 SwingStep::SemiImplicit => eta + dt * eta_d_next,
                 SwingStep::PrintedEq16 => eta + dt * eta_d + 0.5 * dt * dt * eta_dd[k],
             };
         }
+        x_next[..STATE_DIM].copy_from_slice(&next);
     }
 }

@@ -154,12 +154,13 @@ pub fn decide_stochastic<T: Task>(
         heap.resize(d_x, 0.0);
         &mut heap[..]
     };
+    let value = basis.bind(theta);
     let mut q = |u: &[f64]| {
         system.step_prepared(prepared, u, x_next);
         if let Some((model, noise_rng)) = noise.as_mut() {
             model.perturb_process(noise_rng, x_next);
         }
-        basis.value(theta, x_next)
+        value.value(x_next)
     };
     policy.decide(&mut q, system.input_bounds(), rng)
 }

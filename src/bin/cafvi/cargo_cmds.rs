@@ -287,7 +287,7 @@ pub fn learn(args: LearnArgs) -> Result<(), CliError> {
             "samples": outcome.samples,
         }))?;
     } else {
-        println!("theta = {:?}", outcome.theta);
+        outln!("theta = {:?}", outcome.theta);
     }
     eprintln!(
         "learn cargo {} seed {}: {} after {} iterations in {:.3} s; theta {}",
@@ -527,7 +527,7 @@ pub fn table3(args: Table3Args) -> Result<(), CliError> {
 }
 
 fn print_table3(rows: &[Table3Row]) {
-    println!(
+    outln!(
         "{:<11} {:>6} {:>6} {:>13} {:>13} {:>13} {:>13} {:>15} {:>15} {:>10}",
         "method",
         "done%",
@@ -542,7 +542,7 @@ fn print_table3(rows: &[Table3Row]) {
     );
     let ms = |s: cargo::Stat, d: usize| format!("{:.d$} ({:.d$})", s.mean, s.sd, d = d);
     for r in rows {
-        println!(
+        outln!(
             "{:<11} {:>6.1} {:>6.1} {:>13} {:>13} {:>13} {:>13} {:>15} {:>15} {:>10.4}",
             r.policy.label(),
             r.percent_completed,
@@ -632,12 +632,15 @@ pub fn fig5(args: Fig5Args) -> Result<(), CliError> {
             &json!({"trials": args.runs.trials, "seed": args.runs.seed, "methods": methods}),
         )?;
     } else {
-        println!(
+        outln!(
             "{:<11} {:>17} {:>15} {:>6}  mean theta",
-            "method", "learn s", "iterations", "viab%"
+            "method",
+            "learn s",
+            "iterations",
+            "viab%"
         );
         for r in &rows {
-            println!(
+            outln!(
                 "{:<11} {:>17} {:>15} {:>6.1}  {:?}",
                 r.policy.label(),
                 format!(
@@ -735,12 +738,17 @@ pub fn table4(args: Table4Args) -> Result<(), CliError> {
             .collect();
         print_json(&json!({"seed": args.seed, "methods": methods}))?;
     } else {
-        println!(
+        outln!(
             "{:<11} {:>13} {:>11} {:>8} {:>10} {:>15}",
-            "method", "max|eta| deg", "energy J", "viable", "planned t", "planned max deg"
+            "method",
+            "max|eta| deg",
+            "energy J",
+            "viable",
+            "planned t",
+            "planned max deg"
         );
         for r in &rows {
-            println!(
+            outln!(
                 "{:<11} {:>13.2} {:>11.5} {:>8} {:>10.2} {:>15.2}",
                 r.policy.label(),
                 r.max_eta_deg,

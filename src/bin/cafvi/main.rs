@@ -3,6 +3,18 @@
 //! machine-readable output on stdout or in files, a one-line summary on
 //! stderr, exit status 0 on success and 2 on bad arguments or input.
 
+/// `println!` that never panics: when stdout is closed (`cafvi ... | head`)
+/// the reader has what it wanted and cafvi exits quietly with status 0;
+/// any other write error is reported on stderr with status 1.
+macro_rules! outln {
+    () => {
+        $crate::write_stdout(format_args!(""))
+    };
+    ($($arg:tt)*) => {
+        $crate::write_stdout(format_args!($($arg)*))
+    };
+}
+
 mod cargo_cmds;
 mod figure;
 mod policies;
@@ -84,8 +96,20 @@ pub fn progress(len: u64, what: &str) -> ProgressBar {
 /// Prints `value` as JSON on stdout.
 pub fn print_json(value: &serde_json::Value) -> Result<(), CliError> {
     let text = serde_json::to_string_pretty(value).map_err(|e| CliError::Run(e.to_string()))?;
-    println!("{text}");
+    outln!("{text}");
     Ok(())
+}
+
+/// The body of [`outln!`].
+pub fn write_stdout(line: fmt::Arguments) {
+    use std::io::Write;
+    if let Err(e) = writeln!(std::io::stdout().lock(), "{line}") {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("cafvi: cannot write to stdout: {e}");
+        std::process::exit(1);
+    }
 }
 
 fn main() -> ExitCode {

@@ -150,12 +150,20 @@ pub fn table2(args: Table2Args) -> Result<(), CliError> {
             .collect();
         return print_json(&json!({ "rows": rows, "elliptic_cells": elliptic }));
     }
-    println!(
+    outln!(
         "{:<12} {:>9} {:>9} {:>9} {:>9}   paper: {:>7} {:>7} {:>5} {:>5}",
-        "method", "min dQ", "max dQ", "min du", "max du", "min dQ", "max dQ", "min du", "max du"
+        "method",
+        "min dQ",
+        "max dQ",
+        "min du",
+        "max du",
+        "min dQ",
+        "max dQ",
+        "min du",
+        "max du"
     );
     for (r, p) in rows.iter().zip(table2::PAPER_TABLE2.iter()) {
-        println!(
+        outln!(
             "{:<12} {:>9.2} {:>9.2} {:>9.2} {:>9.2}   paper: {:>7.2} {:>7.2} {:>5.2} {:>5.2}",
             r.policy.label(),
             r.min_dq,
@@ -361,13 +369,17 @@ pub fn fig4(args: Fig4Args) -> Result<(), CliError> {
     }
     // Each sample reads a d_u-dimensional input, so the time per sample and
     // dimension is the flat line: the policy's own overhead per sample.
-    println!(
+    outln!(
         "{:<12} {:>5} {:>14} {:>10} {:>22}",
-        "method", "d_u", "decision (us)", "samples", "ns / (sample * d_u)"
+        "method",
+        "d_u",
+        "decision (us)",
+        "samples",
+        "ns / (sample * d_u)"
     );
     for r in rows {
         let per = r.decision_time_s * 1e9 / (r.samples as f64 * r.d_u as f64);
-        println!(
+        outln!(
             "{:<12} {:>5} {:>14.3} {:>10} {:>22.2}",
             r.policy.label(),
             r.d_u,

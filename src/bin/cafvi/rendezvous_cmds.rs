@@ -168,7 +168,7 @@ pub fn learn(
             "d_x": m.state_dim(), "d_u": m.input_dim(),
         }))?;
     } else {
-        println!("theta = {:?}", outcome.theta);
+        outln!("theta = {:?}", outcome.theta);
     }
     eprintln!(
         "learn rendezvous ({}) {} seed {seed}: {} after {} iterations in {learning_time_s:.3} s; theta {}",
@@ -364,7 +364,7 @@ pub fn rendezvous(args: RendezvousCmdArgs) -> Result<(), CliError> {
         }))?;
     } else {
         for (r, _) in &records {
-            println!("{}", one_line(r));
+            outln!("{}", one_line(r));
         }
     }
     let summary: Vec<String> = records.iter().map(|(r, _)| short(r)).collect();

@@ -171,7 +171,7 @@ pub fn robustness(args: RobustnessArgs) -> Result<(), CliError> {
 fn print_report(report: &RobustnessReport) {
     let ms = |s: Stat| format!("{:.2} ({:.2})", s.mean, s.sd);
     for sweep in Sweep::ALL {
-        println!(
+        outln!(
             "{:<18} {:<11} {:>6} {:>6} {:>6} {:>15} {:>15} {:>17}",
             sweep.label(),
             "method",
@@ -183,7 +183,7 @@ fn print_report(report: &RobustnessReport) {
             "final |p| cm"
         );
         for c in report.cells.iter().filter(|c| c.sweep == sweep) {
-            println!(
+            outln!(
                 "{:<18} {:<11} {:>6.1} {:>6.1} {:>6.1} {:>15} {:>15} {:>17}",
                 c.level,
                 c.policy.label(),
@@ -195,6 +195,6 @@ fn print_report(report: &RobustnessReport) {
                 ms(c.final_p_cm)
             );
         }
-        println!();
+        outln!();
     }
 }
