@@ -61,6 +61,9 @@ pub struct QuadraticBasis {
     diagonal: Vec<(usize, usize)>,
     /// The features that are not blocks.
     general: Vec<usize>,
+    /// Whether `diagonal` is `x_0, x_1, ...` in order, once each, and short
+    /// enough for [`BoundValue`]'s weights.
+    dense: bool,
 }
 
 /// The stored form of a [`QuadraticBasis`].
@@ -117,7 +120,7 @@ impl QuadraticBasis {
             return Err(format!("feature {} indexes outside the state", f.name));
         }
         let blocks: Vec<_> = features.iter().map(|f| as_block(&f.rows)).collect();
-        let diagonal = blocks
+        let diagonal: Vec<(usize, usize)> = blocks
             .iter()
             .enumerate()
             .filter_map(|(i, b)| b.map(|(a, b)| (a..b).map(move |k| (k, i))))
@@ -126,12 +129,15 @@ impl QuadraticBasis {
         let general = (0..features.len())
             .filter(|&i| blocks[i].is_none())
             .collect();
+        let dense =
+            diagonal.len() <= BOUND_DIM && diagonal.iter().enumerate().all(|(j, &(k, _))| j == k);
         Ok(Self {
             features,
             state_dim,
             blocks,
             diagonal,
             general,
+            dense,
         })
     }
 
@@ -195,18 +201,15 @@ impl QuadraticBasis {
     /// decision (eq. 7).
     pub fn bind<'a>(&'a self, theta: &'a [f64]) -> BoundValue<'a> {
         let mut weights = [0.0; BOUND_DIM];
-        let n = self.diagonal.len();
-        let dense = n <= BOUND_DIM && self.diagonal.iter().enumerate().all(|(j, &(k, _))| j == k);
-        if dense {
-            for (w, &(_, i)) in weights.iter_mut().zip(&self.diagonal) {
-                *w = theta[i];
-            }
+        let dense_len = if self.dense { self.diagonal.len() } else { 0 };
+        for (w, &(_, i)) in weights.iter_mut().zip(&self.diagonal[..dense_len]) {
+            *w = theta[i];
         }
         BoundValue {
             basis: self,
             theta,
             weights,
-            dense_len: if dense { n } else { 0 },
+            dense_len,
         }
     }
 
@@ -229,7 +232,7 @@ impl QuadraticBasis {
 }
 
 /// State dimensions up to this bind theta into a stack array.
-const BOUND_DIM: usize = 32;
+const BOUND_DIM: usize = 16;
 
 /// Eq. (7) with theta fixed: where the block features cover `x_0, x_1, ...`
 /// in order, once each (the cargo basis), `theta_i` is laid out per state
@@ -324,8 +327,9 @@ mod tests {
             ],
         ];
         let mut rng = rand::rngs::StdRng::seed_from_u64(7);
-        for features in bases {
+        for (features, dense) in bases.into_iter().zip([true, false]) {
             let basis = QuadraticBasis::new(features, 6);
+            assert_eq!(basis.dense, dense);
             for _ in 0..200 {
                 let theta: Vec<f64> = (0..basis.dim())
                     .map(|_| rng.random_range(-9.0..1.0))

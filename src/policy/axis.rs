@@ -55,13 +55,18 @@ pub fn axis_maximum(t: [f64; 3], q: [f64; 3], lower: f64, upper: f64) -> AxisMax
     let numerator = q1 * (t2 * t2 - t3 * t3) + q2 * (t3 * t3 - t1 * t1) + q3 * (t1 * t1 - t2 * t2);
     let denominator = 2.0 * (q1 * (t2 - t3) + q2 * (t3 - t1) + q3 * (t1 - t2));
     // The interpolating parabola's leading coefficient (its second divided
-    // difference) is -denominator / (2 (t1 - t2)(t2 - t3)(t3 - t1)).
+    // difference) is a = -denominator / (2 s), s = (t1 - t2)(t2 - t3)(t3 - t1).
+    // The axis is flat or convex when a span^2 >= -tol q_scale; multiplied
+    // by 2 |s| > 0 that is -denominator sign(s) span^2 >= -2 tol q_scale |s|,
+    // which spares a division in the inner loop of every decision.
     let spacing = (t1 - t2) * (t2 - t3) * (t3 - t1);
-    let leading = -denominator / (2.0 * spacing);
     let span = (t1 - t2).abs().max((t2 - t3).abs()).max((t1 - t3).abs());
     let q_scale = q1.abs().max(q2.abs()).max(q3.abs());
-    if !leading.is_finite()
-        || leading * span * span >= -FLAT_TOLERANCE * q_scale
+    let curvature = -denominator * spacing.signum() * span * span;
+    if spacing == 0.0
+        || !spacing.is_finite()
+        || !curvature.is_finite()
+        || curvature >= -2.0 * FLAT_TOLERANCE * q_scale * spacing.abs()
         || denominator == 0.0
     {
         return AxisMaximum::NoMaximum;
