@@ -4,6 +4,7 @@
 //! the playback time.
 
 use super::cargo_runs::CargoRuns;
+use super::decimate;
 use super::palette::policy_color;
 use crate::system::cargo::{INPUT_DIM, POSITION, SWING};
 use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints, VLine};
@@ -74,10 +75,13 @@ fn quantity_plot_ui(ui: &mut egui::Ui, runs: &CargoRuns, q: Quantity, t_s: f64, 
                             })
                             .collect();
                         plot.line(
-                            Line::new(run.kind.label(), PlotPoints::from(points))
-                                .color(colour)
-                                .style(component_style(k))
-                                .width(1.5),
+                            Line::new(
+                                run.kind.label(),
+                                PlotPoints::from(decimate::for_width(points, size.x)),
+                            )
+                            .color(colour)
+                            .style(component_style(k))
+                            .width(1.5),
                         );
                     }
                 }

@@ -6,6 +6,7 @@
 //! On the log scale a value is drawn as `log10 |value|`; theta's components
 //! that are >= 0 (not viable) are drawn dashed, so the sign stays visible.
 
+use super::decimate;
 use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints};
 
 /// The colours of theta's four components (Okabe-Ito, as the policies).
@@ -85,6 +86,7 @@ pub fn learning_curve_ui(
         "Learning curve (Fig. 5b): mean v_s per iteration; and the fit residual (RMS)"
     });
     let text = ui.visuals().text_color();
+    let width = ui.available_width();
     plot(
         "learner curve",
         log,
@@ -93,10 +95,12 @@ pub fn learning_curve_ui(
     )
     .show(ui, |plot| {
         let points = |ys: &[f64]| -> Vec<[f64; 2]> {
-            ys.iter()
+            let all = ys
+                .iter()
                 .enumerate()
                 .filter_map(|(i, &y)| Some([(i + 1) as f64, scaled(y, log)?]))
-                .collect()
+                .collect();
+            decimate::for_width(all, width)
         };
         plot.line(
             Line::new("mean v_s", PlotPoints::from(points(curve)))
@@ -125,6 +129,7 @@ pub fn theta_plot_ui(
         "θ over iterations; viable when every component is below 0"
     });
     let weak = ui.visuals().weak_text_color();
+    let width = ui.available_width();
     plot(
         "learner theta",
         log,
@@ -140,6 +145,7 @@ pub fn theta_plot_ui(
             let label = format!("θ · {name}");
             let ys = history.iter().enumerate().map(|(i, t)| (i, t[k]));
             for (non_negative, points) in sign_pieces(ys, log) {
+                let points = decimate::for_width(points, width);
                 let mut line = Line::new(label.clone(), PlotPoints::from(points))
                     .color(colour)
                     .width(2.0);

@@ -55,6 +55,7 @@ mod cargo_panel;
 mod cargo_plots;
 mod cargo_runs;
 mod cargo_scene;
+mod decimate;
 pub mod export;
 mod fields;
 mod fig2_view;

@@ -1,0 +1,77 @@
+//! A plot draws a few points per pixel at most (issue 7, the frame budget):
+//! a long series (a 100 s trajectory at 50 Hz, a Learner run of thousands
+//! of iterations) is cut into buckets and each bucket keeps its lowest and
+//! its highest point, in their order. The drawn envelope is the series',
+//! and the work per frame no longer grows with the series' length.
+
+/// Points per pixel of plot width kept by [`for_width`].
+const POINTS_PER_PIXEL: f32 = 2.0;
+
+/// At most `max_points` of `points` (at least 2 kept): the series itself when
+/// it is that short, else the lowest and highest `y` of each of
+/// `max_points / 2` equal buckets, in the series' order. `NaN` counts as
+/// the highest (`f64::total_cmp`).
+pub fn min_max(points: Vec<[f64; 2]>, max_points: usize) -> Vec<[f64; 2]> {
+    let max_points = max_points.max(2);
+    if points.len() <= max_points {
+        return points;
+    }
+    let buckets = max_points / 2;
+    let size = points.len().div_ceil(buckets);
+    let mut kept = Vec::with_capacity(max_points);
+    for bucket in points.chunks(size) {
+        let by_y = |a: &(usize, &[f64; 2]), b: &(usize, &[f64; 2])| a.1[1].total_cmp(&b.1[1]);
+        let low = bucket.iter().enumerate().min_by(by_y).map_or(0, |(i, _)| i);
+        let high = bucket.iter().enumerate().max_by(by_y).map_or(0, |(i, _)| i);
+        kept.push(bucket[low.min(high)]);
+        if low != high {
+            kept.push(bucket[low.max(high)]);
+        }
+    }
+    kept
+}
+
+/// [`min_max`] for a plot `width_px` wide.
+pub fn for_width(points: Vec<[f64; 2]>, width_px: f32) -> Vec<[f64; 2]> {
+    let max_points = (POINTS_PER_PIXEL * width_px.max(1.0)).min(1e6) as usize;
+    min_max(points, max_points)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    #[test]
+    fn a_short_series_is_kept_whole() {
+        let points: Vec<[f64; 2]> = (0..10).map(|i| [i as f64, (i * i) as f64]).collect();
+        assert_eq!(min_max(points.clone(), 10), points);
+    }
+
+    #[test]
+    fn a_spike_survives() {
+        let mut points: Vec<[f64; 2]> = (0..5000).map(|i| [i as f64, 0.0]).collect();
+        points[2345][1] = 7.0;
+        let kept = min_max(points, 100);
+        assert!(kept.len() <= 100);
+        assert!(kept.contains(&[2345.0, 7.0]));
+    }
+
+    proptest! {
+        #[test]
+        fn the_envelope_and_order_are_kept(
+            ys in proptest::collection::vec(-1e3f64..1e3, 0..2000),
+            max_points in 2usize..300,
+        ) {
+            let points: Vec<[f64; 2]> = ys.iter().enumerate().map(|(i, &y)| [i as f64, y]).collect();
+            let kept = min_max(points.clone(), max_points);
+            prop_assert!(kept.len() <= max_points);
+            // A subsequence of the series, in its order.
+            prop_assert!(kept.windows(2).all(|w| w[0][0] < w[1][0]));
+            prop_assert!(kept.iter().all(|p| points[p[0] as usize] == *p));
+            // The same lowest and highest points.
+            let range = |ps: &[[f64; 2]]| ps.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p[1]), b.max(p[1])));
+            prop_assert_eq!(range(&kept), range(&points));
+        }
+    }
+}
