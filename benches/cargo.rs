@@ -6,10 +6,11 @@
 //! `cargo bench --no-default-features --bench cargo`
 
 use cafvi_lab::experiment::cargo::{self, CargoExperimentParams};
+use cafvi_lab::experiment::timing;
 use cafvi_lab::policy::PolicyKind;
 use cafvi_lab::system::ControlAffine;
 use cafvi_lab::task::{decide, Task};
-use criterion::{criterion_group, criterion_main, Criterion};
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use rand::rngs::StdRng;
 use rand::SeedableRng;
 use std::hint::black_box;
@@ -33,22 +34,22 @@ fn decision(c: &mut Criterion) {
     group.finish();
 }
 
-/// One sample of Q: a model step from a prepared state and `theta^T F` of
-/// the next state. A decision's physical limit is its samples times this.
+/// Samples of Q back to back (`timing::model_step_batch`): a decision's
+/// physical limit is its samples times the time per sample.
 fn model_step(c: &mut Criterion) {
     let p = CargoExperimentParams::default();
     let task = p.task().unwrap();
     let x = [-1.2, 0.8, 0.9, 0.4, -0.3, 0.1, 0.05, -0.08, 0.3, -0.2];
     let prepared = task.system().prepare(&x);
-    let mut x_next = [0.0; 10];
-    let u = [0.5, -0.25, 1.0];
-    c.bench_function("cargo_model_step/step_and_value", |b| {
-        b.iter(|| {
-            task.system()
-                .step_prepared(&prepared, black_box(&u), &mut x_next);
-            task.basis().value(&THETA, &x_next)
-        })
-    });
+    let value = task.basis().bind(&THETA);
+    let inputs = timing::model_step_inputs();
+    let mut group = c.benchmark_group("cargo_model_step");
+    group.throughput(Throughput::Elements(timing::MODEL_STEP_BATCH as u64));
+    group.bench_function(
+        format!("step_and_value_x{}", timing::MODEL_STEP_BATCH),
+        |b| b.iter(|| timing::model_step_batch(&task, &prepared, &value, black_box(&inputs))),
+    );
+    group.finish();
 }
 
 fn learning(c: &mut Criterion) {

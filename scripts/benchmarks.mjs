@@ -139,8 +139,12 @@ function main() {
   p();
   p("`cargo bench --no-default-features --bench cargo`.");
   p();
-  const step = get("cargo_model_step/step_and_value");
-  p(`One sample of Q (a model step from a prepared state and theta^T F of the next state): ${time(step)}.`);
+  // experiment::timing::MODEL_STEP_BATCH samples per iteration, back to back.
+  const batch = 16;
+  const stepBatch = get(`cargo_model_step/step_and_value_x${batch}`);
+  const step = stepBatch === undefined ? undefined : stepBatch / batch;
+  p(`One sample of Q (a model step from a prepared state and theta^T F of the next state), ${batch} back to back`);
+  p(`as a decision takes them: ${time(step)} a sample.`);
   p("The physical limit of a decision is its samples times that; the rest is the policy's own work.");
   p();
   const convexCargo = get("cargo_decision/convex_sum");

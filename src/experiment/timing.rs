@@ -56,6 +56,38 @@ const CARGO_THETA: [f64; 4] = [-23.3, -0.3, -80.0, -0.6];
 /// A cargo state away from the goal.
 const CARGO_STATE: [f64; 10] = [-1.2, 0.8, 0.9, 0.4, -0.3, 0.1, 0.05, -0.08, 0.3, -0.2];
 
+/// Samples of Q per [`model_step_batch`].
+pub const MODEL_STEP_BATCH: usize = 16;
+
+/// Inputs spread over the cargo input box, for [`model_step_batch`].
+pub fn model_step_inputs() -> [[f64; 3]; MODEL_STEP_BATCH] {
+    std::array::from_fn(|j| {
+        let s = j as f64 / (MODEL_STEP_BATCH - 1) as f64;
+        [3.0 * (2.0 * s - 1.0), 1.5 - 3.0 * s * s, 2.0 * s - 1.0]
+    })
+}
+
+/// One sample of Q per input, back to back as a decision takes them: a
+/// model step from a prepared state and `theta^T F` of the next state
+/// (eq. 4 and 7). Its time over [`MODEL_STEP_BATCH`] is the cost of a
+/// sample when samples follow one another (a throughput), the least a
+/// decision can spend per sample: a decision's physical limit is its
+/// samples times that.
+pub fn model_step_batch(
+    task: &crate::task::cargo::CargoTask,
+    prepared: &<crate::system::cargo::CargoSystem as ControlAffine>::Prepared,
+    value: &crate::value::BoundValue,
+    inputs: &[[f64; 3]; MODEL_STEP_BATCH],
+) -> f64 {
+    let mut x_next = [0.0; 10];
+    let mut sum = 0.0;
+    for u in inputs {
+        task.system().step_prepared(prepared, u, &mut x_next);
+        sum += value.value(&x_next);
+    }
+    sum
+}
+
 /// Times every case with `now` (seconds from any origin); `progress` gets
 /// each case's name before it runs.
 pub fn run_all(
@@ -78,12 +110,15 @@ pub fn run_all(
     let params = CargoExperimentParams::default();
     let task = params.task()?;
     let prepared = task.system().prepare(&CARGO_STATE);
-    let mut x_next = [0.0; 10];
-    let u = [0.5, -0.25, 1.0];
-    time("cargo_model_step".into(), &mut || {
-        task.system()
-            .step_prepared(&prepared, black_box(&u), &mut x_next);
-        black_box(task.basis().value(&CARGO_THETA, &x_next));
+    let value = task.basis().bind(&CARGO_THETA);
+    let inputs = model_step_inputs();
+    time(format!("cargo_model_step_x{MODEL_STEP_BATCH}"), &mut || {
+        black_box(model_step_batch(
+            &task,
+            &prepared,
+            &value,
+            black_box(&inputs),
+        ));
     });
     for kind in [PolicyKind::ConvexSum, PolicyKind::Discrete] {
         let policy = params.policy(kind);
