@@ -59,6 +59,14 @@ impl Fig3Job {
         (self.rows_done, self.params.y.steps)
     }
 
+    /// A copy of the grid, once [`Fig3Job::is_done`], keeping the job.
+    pub fn snapshot(&self) -> Option<Fig3> {
+        self.is_done().then(|| Fig3 {
+            params: self.params.clone(),
+            cells: self.cells.clone(),
+        })
+    }
+
     /// The grid, once [`Fig3Job::is_done`].
     pub fn finish(self) -> Option<Fig3> {
         let done = self.is_done();

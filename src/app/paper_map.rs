@@ -150,10 +150,10 @@ pub const PAPER_MAP: &[MapRow] = &[
     },
     MapRow {
         paper: "Table 4",
-        what: "cargo delivery on a higher-fidelity plant (`cafvi table4`; no panel yet)",
+        what: "cargo delivery on a higher-fidelity plant (`cafvi table4`; run beside the paper's in Reproduce)",
         kind: Kind::Result,
         code: module("src/experiment/cargo.rs"),
-        panel: None,
+        panel: Some("Reproduce"),
     },
     MapRow {
         paper: "Sec. 3.2, 5 (stochastic case)",
@@ -169,6 +169,14 @@ pub const PAPER_MAP: &[MapRow] = &[
         kind: Kind::Result,
         code: module("src/experiment/rendezvous.rs"),
         panel: Some("Rendezvous"),
+    },
+    MapRow {
+        paper: "Sec. 4 (all results)",
+        what: "every table and figure run in the lab, ours beside the paper's numbers, \
+               cell by cell within or outside the paper's spread",
+        kind: Kind::Result,
+        code: module("src/experiment/compare.rs"),
+        panel: Some("Reproduce"),
     },
 ];
 

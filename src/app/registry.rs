@@ -6,6 +6,7 @@ use super::learner::LearnerPanel;
 use super::paper::PaperPanel;
 use super::policies::PoliciesPanel;
 use super::rendezvous_panel::RendezvousPanel;
+use super::reproduce_panel::ReproducePanel;
 use super::robustness_panel::RobustnessPanel;
 use super::scaling::ScalingPanel;
 use super::Panel;
@@ -23,5 +24,6 @@ pub fn panels() -> Vec<Box<dyn Panel>> {
         Box::new(CargoPanel::new(learned)),
         Box::new(RendezvousPanel::default()),
         Box::new(RobustnessPanel::default()),
+        Box::new(ReproducePanel::default()),
     ]
 }

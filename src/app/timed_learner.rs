@@ -5,6 +5,7 @@
 //! an iteration may span many frames.
 
 use crate::learn::{LearnStep, Learner};
+use crate::policy::Policy;
 use crate::system::ControlAffine;
 use crate::task::Task;
 use web_time::{Duration, Instant};
@@ -12,6 +13,17 @@ use web_time::{Duration, Instant};
 /// Model samples per [`Learner::advance`] call: small enough that the
 /// budget is checked about every 0.1 ms natively.
 pub const SAMPLES_PER_CALL: u64 = 4096;
+
+/// Decisions of `policy` at input dimension `d_u` that take about
+/// [`SAMPLES_PER_CALL`] model samples (1 to 1024).
+pub fn decisions_per_call(policy: &Policy, d_u: usize) -> usize {
+    let samples = policy
+        .params
+        .samples_per_decision(policy.kind, d_u)
+        .unwrap_or(u64::MAX)
+        .max(1);
+    (SAMPLES_PER_CALL / samples).clamp(1, 1024) as usize
+}
 
 /// A learner with the time spent in it.
 pub struct TimedLearner<T: Task> {
@@ -30,14 +42,8 @@ pub struct TimedLearner<T: Task> {
 impl<T: Task> TimedLearner<T> {
     /// Times `learner` from now on.
     pub fn new(learner: Learner<T>) -> Self {
-        let policy = learner.policy();
         let d_u = learner.task().system().input_bounds().dim();
-        let samples = policy
-            .params
-            .samples_per_decision(policy.kind, d_u)
-            .unwrap_or(u64::MAX)
-            .max(1);
-        let decisions_per_call = (SAMPLES_PER_CALL / samples).clamp(1, 1024) as usize;
+        let decisions_per_call = decisions_per_call(learner.policy(), d_u);
         Self {
             learner,
             decisions_per_call,

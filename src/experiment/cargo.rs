@@ -6,6 +6,7 @@
 //! The core takes no clock: functions that report a time take a `now`
 //! closure (seconds, from any origin) that the caller supplies.
 
+use super::stepped::{LearnThenPlan, Phase, PlanRule};
 use crate::learn::{LearnOutcome, LearnParams, Learner};
 use crate::policy::{Policy, PolicyError, PolicyKind, PolicyParams};
 use crate::system::cargo::{CargoSystem, INPUT_DIM, STATE_DIM, SWING};
@@ -181,29 +182,99 @@ pub fn trial(
     seed: u64,
     now: &dyn Fn() -> f64,
 ) -> Result<TrialRecord, PolicyError> {
-    let t0 = now();
-    let learning = learn(params, kind, seed)?;
-    let learning_time_s = now() - t0;
-    let start = params.start_state(seed);
-    let start_m = [start[0], start[1], start[2]];
-    let plannable =
-        learning.viable || (params.plan_non_viable && learning.theta.iter().all(|t| t.is_finite()));
-    let (metrics, comp_time_s) = if plannable {
-        let t1 = now();
-        let trajectory = plan(params, kind, &learning.theta, start, seed)?;
-        let comp = now() - t1;
-        (Some(CargoMetrics::of(&trajectory)), Some(comp))
-    } else {
-        (None, None)
-    };
-    Ok(TrialRecord {
-        seed,
-        start_m,
-        learning,
-        learning_time_s,
-        metrics,
-        comp_time_s,
-    })
+    let mut run = TrialRun::new(params, kind, seed, table3_rule(params))?;
+    run.run(now)?;
+    Ok(run.finish().0)
+}
+
+/// Table 3's rule for planning a learned theta: when viable, or on request
+/// ([`CargoExperimentParams::plan_non_viable`]) when finite.
+pub fn table3_rule(params: &CargoExperimentParams) -> PlanRule {
+    PlanRule::IfViable {
+        or_finite: params.plan_non_viable,
+    }
+}
+
+/// A cargo trial (learn from `seed`, plan from trial `seed`'s start) that
+/// can be advanced step by step: [`trial`], [`table4_row`] and the lab's
+/// "Reproduce the paper" panel all run it.
+pub struct TrialRun {
+    /// The policy.
+    pub kind: PolicyKind,
+    /// The trial's seed.
+    pub seed: u64,
+    start_m: [f64; 3],
+    run: LearnThenPlan<CargoTask>,
+}
+
+impl TrialRun {
+    /// Sets up the trial; plans under `rule`.
+    ///
+    /// # Errors
+    /// The reason when the parameters are refused.
+    pub fn new(
+        params: &CargoExperimentParams,
+        kind: PolicyKind,
+        seed: u64,
+        rule: PlanRule,
+    ) -> Result<Self, PolicyError> {
+        let learner = Learner::new(
+            params.task()?,
+            params.policy(kind),
+            params.learn.clone(),
+            seed,
+        )?;
+        let start = params.start_state(seed);
+        let start_m = [start[0], start[1], start[2]];
+        Ok(Self {
+            kind,
+            seed,
+            start_m,
+            run: LearnThenPlan::new(learner, rule, start, params.rollout.clone(), seed),
+        })
+    }
+
+    /// The learning run and the planning under way.
+    pub fn stepper(&self) -> &LearnThenPlan<CargoTask> {
+        &self.run
+    }
+
+    /// One step ([`LearnThenPlan::step`]).
+    ///
+    /// # Errors
+    /// As [`LearnThenPlan::step`].
+    pub fn step(
+        &mut self,
+        max_decisions: usize,
+        now: &dyn Fn() -> f64,
+    ) -> Result<Phase, PolicyError> {
+        self.run.step(max_decisions, now)
+    }
+
+    /// Runs to the end.
+    ///
+    /// # Errors
+    /// As [`LearnThenPlan::step`].
+    pub fn run(&mut self, now: &dyn Fn() -> f64) -> Result<(), PolicyError> {
+        self.run.run(now)
+    }
+
+    /// The trial's record and its trajectory, when one was planned.
+    pub fn finish(self) -> (TrialRecord, Option<Trajectory>) {
+        let (learning_time_s, planning_time_s) =
+            (self.run.learning_time_s, self.run.planning_time_s);
+        let (learning, trajectory) = self.run.finish();
+        let metrics = trajectory.as_ref().map(CargoMetrics::of);
+        let record = TrialRecord {
+            seed: self.seed,
+            start_m: self.start_m,
+            learning,
+            learning_time_s,
+            comp_time_s: metrics.as_ref().map(|_| planning_time_s),
+            metrics,
+        };
+        (record, trajectory)
+    }
 }
 
 /// A mean and a standard deviation (population); `NaN`s when empty.
@@ -527,25 +598,42 @@ pub fn table4_row(
     kind: PolicyKind,
     seed: u64,
 ) -> Result<Table4Row, PolicyError> {
-    let learning = learn(params, kind, seed)?;
-    if matches!(learning.status, crate::learn::LearnStatus::Diverged(_)) {
+    let mut run = TrialRun::new(params, kind, seed, PlanRule::UnlessDiverged)?;
+    run.run(&|| 0.0)?;
+    let (record, trajectory) = run.finish();
+    table4_of(params, flight, kind, &record, trajectory.as_ref())
+}
+
+/// The Table 4 analogue from a finished [`TrialRun`] of `kind` under
+/// [`PlanRule::UnlessDiverged`]: fly its plan.
+///
+/// # Errors
+/// When learning diverged (nothing was planned) or the flight is refused.
+pub fn table4_of(
+    params: &CargoExperimentParams,
+    flight: &FlightParams,
+    kind: PolicyKind,
+    trial: &TrialRecord,
+    trajectory: Option<&Trajectory>,
+) -> Result<Table4Row, PolicyError> {
+    let Some(trajectory) = trajectory else {
         return Err(PolicyError(format!(
             "{}: learning diverged; nothing to fly",
             kind.label()
         )));
-    }
-    let trajectory = plan(
+    };
+    let record = fly(
         params,
+        flight,
         kind,
-        &learning.theta,
-        params.start_state(seed),
-        seed,
+        &trial.learning.theta,
+        trajectory,
+        trial.seed,
     )?;
-    let record = fly(params, flight, kind, &learning.theta, &trajectory, seed)?;
     Ok(Table4Row {
         policy: kind,
-        viable: learning.viable,
-        planned: CargoMetrics::of(&trajectory),
+        viable: trial.learning.viable,
+        planned: CargoMetrics::of(trajectory),
         max_eta_deg: record.max_eta_rad.to_degrees(),
         energy_j: record.energy_j,
         flight_completed: record.completed,

@@ -11,6 +11,7 @@
 //! The core takes no clock: functions that report a time take a `now`
 //! closure (seconds, from any origin).
 
+use super::stepped::{LearnThenPlan, PlanRule};
 use crate::learn::{LearnOutcome, LearnParams, Learner};
 use crate::policy::{Policy, PolicyError, PolicyKind, PolicyParams};
 use crate::task::rendezvous::{RendezvousMetrics, RendezvousTask, RendezvousTaskParams};
@@ -210,42 +211,123 @@ pub fn method(
     seed: u64,
     now: &dyn Fn() -> f64,
 ) -> Result<MethodRecord, PolicyError> {
-    let theta = learned.outcome.theta.clone();
-    let viable = learned.outcome.viable;
-    let mut record = MethodRecord {
-        policy: kind,
-        theta_from: learned.policy,
-        theta,
-        viable,
-        skipped: params.skip_reason(kind),
-        metrics: None,
-        comp_time_s: None,
-        decision_time_s: None,
-        toward_robots: None,
-    };
+    let mut record = MethodRecord::unplanned(params, kind, learned);
     if record.skipped.is_some() {
-        return Ok(record);
-    }
-    if !viable {
-        record.skipped = Some(format!(
-            "the {} theta is not viable: not planned with",
-            learned.policy.label()
-        ));
         return Ok(record);
     }
     let t0 = now();
     let trajectory = plan(params, kind, &record.theta, seed)?;
     let comp = now() - t0;
+    record.add_plan(params, &trajectory, comp)?;
+    Ok(record)
+}
+
+impl MethodRecord {
+    /// `kind`'s record before planning with the theta of `learned`:
+    /// `skipped` says why it will not be planned, if it will not (too
+    /// large for a grid policy, or a theta that is not viable).
+    pub fn unplanned(
+        params: &RendezvousExperimentParams,
+        kind: PolicyKind,
+        learned: &LearnedTheta,
+    ) -> Self {
+        let viable = learned.outcome.viable;
+        let skipped = params.skip_reason(kind).or_else(|| {
+            (!viable).then(|| {
+                format!(
+                    "the {} theta is not viable: not planned with",
+                    learned.policy.label()
+                )
+            })
+        });
+        Self {
+            policy: kind,
+            theta_from: learned.policy,
+            theta: learned.outcome.theta.clone(),
+            viable,
+            skipped,
+            metrics: None,
+            comp_time_s: None,
+            decision_time_s: None,
+            toward_robots: None,
+        }
+    }
+
+    /// Adds the planned `trajectory`, which took `comp_s` to plan.
+    ///
+    /// # Errors
+    /// When the parameters are refused.
+    pub fn add_plan(
+        &mut self,
+        params: &RendezvousExperimentParams,
+        trajectory: &Trajectory,
+        comp_s: f64,
+    ) -> Result<(), PolicyError> {
+        let task = params.task()?;
+        let metrics = RendezvousMetrics::of(&task, trajectory);
+        let starts = &params.task.starts;
+        self.toward_robots = Some(fraction_along(
+            starts.vehicle_m,
+            starts.robot_m,
+            metrics.meeting_point_m,
+        ));
+        self.decision_time_s = Some(comp_s / metrics.steps.max(1) as f64);
+        self.comp_time_s = Some(comp_s);
+        self.metrics = Some(metrics);
+        Ok(())
+    }
+}
+
+/// An axial policy's learning run and plan from the experiment's start, to
+/// be stepped ([`LearnThenPlan::step`]) and then read with
+/// [`method_of_run`]: [`learn`] and [`method`] in small parts, for the lab.
+///
+/// # Errors
+/// For Discrete and HOOT (they plan with Convex Sum's theta), or when the
+/// parameters are refused.
+pub fn method_run(
+    params: &RendezvousExperimentParams,
+    kind: PolicyKind,
+    seed: u64,
+) -> Result<LearnThenPlan<RendezvousTask>, PolicyError> {
+    if theta_source(kind) != kind {
+        return Err(PolicyError(format!(
+            "{} plans with the {} theta: learn that first",
+            kind.label(),
+            theta_source(kind).label()
+        )));
+    }
     let task = params.task()?;
-    let metrics = RendezvousMetrics::of(&task, &trajectory);
-    let starts = &params.task.starts;
-    record.toward_robots = Some(fraction_along(
-        starts.vehicle_m,
-        starts.robot_m,
-        metrics.meeting_point_m,
-    ));
-    record.decision_time_s = Some(comp / metrics.steps.max(1) as f64);
-    record.comp_time_s = Some(comp);
-    record.metrics = Some(metrics);
+    let start = task.start_state();
+    let learner = Learner::new(task, params.policy(kind), params.learn.clone(), seed)?;
+    Ok(LearnThenPlan::new(
+        learner,
+        PlanRule::IfViable { or_finite: false },
+        start,
+        params.rollout.clone(),
+        seed,
+    ))
+}
+
+/// The record of a finished [`method_run`] of `kind`.
+///
+/// # Errors
+/// When the parameters are refused.
+pub fn method_of_run(
+    params: &RendezvousExperimentParams,
+    kind: PolicyKind,
+    run: LearnThenPlan<RendezvousTask>,
+) -> Result<MethodRecord, PolicyError> {
+    let (learning_time_s, planning_time_s) = (run.learning_time_s, run.planning_time_s);
+    let (outcome, trajectory) = run.finish();
+    let learned = LearnedTheta {
+        policy: kind,
+        outcome,
+        learning_time_s,
+    };
+    let mut record = MethodRecord::unplanned(params, kind, &learned);
+    if let (None, Some(trajectory)) = (&record.skipped, trajectory) {
+        record.add_plan(params, &trajectory, planning_time_s)?;
+    }
     Ok(record)
 }

@@ -300,6 +300,11 @@ impl<T: Task> Rollout<T> {
     /// Plans to the end and returns the trajectory.
     pub fn run(mut self) -> Trajectory {
         while self.step().is_some() {}
+        self.into_trajectory()
+    }
+
+    /// The trajectory so far, giving up the rollout.
+    pub fn into_trajectory(self) -> Trajectory {
         self.trajectory
     }
 }

@@ -1,0 +1,126 @@
+//! The "Reproduce the paper" panel, driven through egui_kittest: Table 2
+//! and Table 3 (two trials) run over frames with a progress bar that rises,
+//! and then show ours beside the paper's, each of ours marked within or
+//! outside the paper's spread, with REPRODUCTION.md's reason under a table
+//! whose cells differ.
+//!
+//! Run with `cargo test --features ui-tests --test ui_reproduce`.
+//! `REPRODUCE_SCREENSHOTS=DIR` also writes a 1280x800 screenshot there.
+#![cfg(feature = "gui")]
+
+use cafvi_lab::app::{button_label, panels, result_heading, LabApp, StartUp};
+use cafvi_lab::experiment::paper_numbers::{Experiment, PAPER_TABLE2, PAPER_TABLE3};
+use cafvi_lab::policy::PolicyKind;
+use egui_kittest::kittest::Queryable;
+use egui_kittest::Harness;
+
+mod support;
+use support::ui::{has_label_starting, labels, stored};
+
+fn harness(start: StartUp) -> Harness<'static, LabApp> {
+    let mut harness = support::ui::lab(panels(), start, [1280.0, 800.0]);
+    harness.step();
+    harness
+}
+
+/// The progress bar's share, in %, while a run is under way.
+fn progress_percent(h: &Harness<'_, LabApp>) -> Option<f64> {
+    labels(h).iter().find_map(|l| {
+        let (number, rest) = l.split_once(" %  ")?;
+        (!rest.is_empty()).then(|| number.parse().ok())?
+    })
+}
+
+/// Presses `experiment`'s button and steps frames until its result is
+/// shown; returns the progress seen per frame.
+fn run(h: &mut Harness<'_, LabApp>, experiment: Experiment, max_frames: usize) -> Vec<f64> {
+    h.get_by_label(&button_label(experiment)).click();
+    let heading = result_heading(experiment);
+    let mut seen = Vec::new();
+    for _ in 0..max_frames {
+        h.step();
+        if let Some(p) = progress_percent(h) {
+            seen.push(p);
+        }
+        if has_label_starting(h, &heading) {
+            return seen;
+        }
+    }
+    panic!("{experiment:?} not done after {max_frames} frames; seen {seen:?}");
+}
+
+fn screenshot(h: &mut Harness<'_, LabApp>, name: &str) {
+    if let Ok(dir) = std::env::var("REPRODUCE_SCREENSHOTS") {
+        let image = h.render().expect("a wgpu render");
+        image
+            .save(std::path::Path::new(&dir).join(format!("{name}.png")))
+            .expect("the screenshot is written");
+    }
+}
+
+/// The progress rose over frames and the run spanned several.
+fn assert_progress_rose(seen: &[f64]) {
+    assert!(seen.len() >= 3, "the run spans frames: {seen:?}");
+    assert!(
+        seen.windows(2).all(|w| w[0] <= w[1]),
+        "never falls: {seen:?}"
+    );
+    assert!(seen.last() > seen.first(), "rises: {seen:?}");
+}
+
+#[test]
+fn table2_runs_over_frames_and_marks_each_cell() {
+    let mut h = harness(StartUp {
+        url_hash: Some("reproduce".into()),
+        ..StartUp::default()
+    });
+    let seen = run(&mut h, Experiment::Table2, 5000);
+    assert_progress_rose(&seen);
+    let shown = labels(&h);
+    // Manhattan's min dQ is the paper's 5.00; max dQ is far below 168.74
+    // (REPRODUCTION.md, Table 2).
+    assert!(shown.iter().any(|l| l == "5.00  [within]"), "{shown:?}");
+    assert!(shown.iter().any(|l| l == "24.83  [outside]"), "{shown:?}");
+    let paper_max = format!("{:.2}", PAPER_TABLE2[0].max_dq);
+    assert!(shown.contains(&paper_max), "{shown:?}");
+    assert!(
+        shown
+            .iter()
+            .any(|l| l.starts_with("7 of 12 judged cells within")),
+        "{shown:?}"
+    );
+    // The reason, from REPRODUCTION.md.
+    assert!(
+        shown.iter().any(|l| l.starts_with("What does not: max dQ")),
+        "{shown:?}"
+    );
+    screenshot(&mut h, "reproduce_table2");
+}
+
+#[test]
+fn table3_with_two_trials_runs_over_frames_and_marks_each_cell() {
+    let settings = r#"{"trials": 2, "policies": ["convex-sum"]}"#;
+    let mut h = harness(stored("reproduce", settings));
+    let seen = run(&mut h, Experiment::Table3, 200_000);
+    assert_progress_rose(&seen);
+    let mut shown = labels(&h);
+    // A plain label is read twice (its label and its value).
+    shown.dedup();
+    let convex = PAPER_TABLE3
+        .iter()
+        .find(|r| r.policy == PolicyKind::ConvexSum)
+        .unwrap();
+    assert!(shown.contains(&convex.t_s.text(2)), "{shown:?}");
+    assert!(shown.contains(&convex.max_eta_deg.text(2)), "{shown:?}");
+    let marked = shown
+        .iter()
+        .filter(|l| l.ends_with("  [within]") || l.ends_with("  [outside]"))
+        .count();
+    // Six columns for the one policy, each judged.
+    assert_eq!(marked, 6, "{shown:?}");
+    assert!(
+        shown.iter().any(|l| l.contains("judged cells within")),
+        "{shown:?}"
+    );
+    screenshot(&mut h, "reproduce_table3");
+}
