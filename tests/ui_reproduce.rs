@@ -124,3 +124,46 @@ fn table3_with_two_trials_runs_over_frames_and_marks_each_cell() {
     );
     screenshot(&mut h, "reproduce_table3");
 }
+
+#[test]
+fn every_other_button_runs_and_judges_its_cells() {
+    let settings = r#"{"trials": 1, "policies": ["convex-sum"]}"#;
+    let mut h = harness(stored("reproduce", settings));
+    for experiment in [
+        Experiment::Fig3,
+        Experiment::Fig4,
+        Experiment::Fig5,
+        Experiment::Table4,
+        Experiment::Rendezvous,
+    ] {
+        run(&mut h, experiment, 200_000);
+        let shown = labels(&h);
+        let summary = shown
+            .iter()
+            .find(|l| l.contains("judged cells within"))
+            .unwrap_or_else(|| panic!("{experiment:?}: no summary in {shown:?}"));
+        assert!(!summary.starts_with("0 of 0"), "{experiment:?}: {summary}");
+    }
+    let mut shown = labels(&h);
+    shown.dedup();
+    // Fig. 3: every gain ratio positive and at most 1.
+    assert!(
+        shown
+            .iter()
+            .filter(|l| l.starts_with("0.") && l.ends_with("[within]"))
+            .count()
+            >= 3,
+        "{shown:?}"
+    );
+    // The rendezvous: Convex Sum meets.
+    assert!(
+        shown
+            .iter()
+            .any(|l| l.starts_with("met in ") && l.ends_with("[within]")),
+        "{shown:?}"
+    );
+    if std::env::var("REPRODUCE_PRINT").is_ok() {
+        eprintln!("{shown:?}");
+    }
+    screenshot(&mut h, "reproduce_all");
+}

@@ -67,9 +67,9 @@ struct Meetings {
 
 enum Work {
     Grid(Fig3Job),
-    Fig4(Fig4Job),
-    Trials(Trials),
-    Meetings(Meetings),
+    Fig4(Box<Fig4Job>),
+    Trials(Box<Trials>),
+    Meetings(Box<Meetings>),
 }
 
 /// A table or figure being reproduced.
@@ -103,7 +103,7 @@ impl ReproduceJob {
                 return Err("at least one trial is needed".to_owned());
             }
             let kinds = cargo_policies()?;
-            Ok(Work::Trials(Trials {
+            Ok(Work::Trials(Box::new(Trials {
                 params: CargoExperimentParams::default(),
                 rule,
                 units: kinds
@@ -113,19 +113,19 @@ impl ReproduceJob {
                     .collect(),
                 current: None,
                 done: Vec::new(),
-            }))
+            })))
         };
         let work = match experiment {
             Experiment::Table2 | Experiment::Fig3 => {
                 Work::Grid(Fig3Job::new(&Fig3Params::default()).map_err(|e| e.to_string())?)
             }
-            Experiment::Fig4 => Work::Fig4(Fig4Job::new(Fig4Plan {
+            Experiment::Fig4 => Work::Fig4(Box::new(Fig4Job::new(Fig4Plan {
                 policies: PolicyKind::PAPER.to_vec(),
                 max_dim: FIG4_MAX_DIM,
                 max_samples: FIG4_MAX_SAMPLES,
                 seed: 0,
                 frame_budget: super::frame_stats::WORK_BUDGET,
-            })),
+            }))),
             Experiment::Table3 => trials(
                 cargo::table3_rule(&CargoExperimentParams::default()),
                 request.trials,
@@ -143,12 +143,12 @@ impl ReproduceJob {
                         "the rendezvous here runs the axial policies: choose one".to_owned()
                     );
                 }
-                Work::Meetings(Meetings {
+                Work::Meetings(Box::new(Meetings {
                     params: RendezvousExperimentParams::default(),
                     kinds,
                     current: None,
                     done: Vec::new(),
-                })
+                }))
             }
         };
         Ok(Self {

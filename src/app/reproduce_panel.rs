@@ -265,8 +265,13 @@ fn comparison_ui(ui: &mut egui::Ui, experiment: Experiment, comparison: &Compari
                 ui.label("ours");
                 for cell in &row.cells {
                     let color = verdict_color(ui, cell.verdict);
-                    let text = RichText::new(format!("{}  [{}]", cell.ours, cell.verdict.mark()))
-                        .color(color);
+                    let mark = cell.verdict.mark();
+                    let shown = if mark.is_empty() {
+                        cell.ours.clone()
+                    } else {
+                        format!("{}  [{mark}]", cell.ours)
+                    };
+                    let text = RichText::new(shown).color(color);
                     let response = ui.label(text);
                     if cell.verdict == Verdict::Outside {
                         if let Some(short) = &short {

@@ -99,6 +99,11 @@ impl CargoExperimentParams {
         }
     }
 
+    /// Algorithm 1 with `kind` from `seed`, not yet run.
+    pub fn learner(&self, kind: PolicyKind, seed: u64) -> Result<Learner<CargoTask>, PolicyError> {
+        Learner::new(self.task()?, self.policy(kind), self.learn.clone(), seed)
+    }
+
     /// The start state of trial `seed`.
     pub fn start_state(&self, seed: u64) -> Vec<f64> {
         let p = match self.start {
@@ -129,13 +134,7 @@ pub fn learn(
     kind: PolicyKind,
     seed: u64,
 ) -> Result<LearnOutcome, PolicyError> {
-    let learner = Learner::new(
-        params.task()?,
-        params.policy(kind),
-        params.learn.clone(),
-        seed,
-    )?;
-    Ok(learner.run())
+    Ok(params.learner(kind, seed)?.run())
 }
 
 /// Plans one trajectory with `kind` and `theta` from `start`.
@@ -218,12 +217,7 @@ impl TrialRun {
         seed: u64,
         rule: PlanRule,
     ) -> Result<Self, PolicyError> {
-        let learner = Learner::new(
-            params.task()?,
-            params.policy(kind),
-            params.learn.clone(),
-            seed,
-        )?;
+        let learner = params.learner(kind, seed)?;
         let start = params.start_state(seed);
         let start_m = [start[0], start[1], start[2]];
         Ok(Self {

@@ -314,9 +314,13 @@ pub fn table3(ours: &[Table3Row]) -> Comparison {
     }
 }
 
-/// Fig. 5's "settled": the mean curve moves by less than this share of its
-/// value over the 50 iterations before [`PAPER_FIG5_SETTLED_BY`].
+/// Fig. 5's "settled": the mean of the curve over the [`FIG5_WINDOW`]
+/// iterations up to [`PAPER_FIG5_SETTLED_BY`] differs from the mean over the
+/// window before by less than this share of it (window means, so that the
+/// wobble of the fresh state set of every iteration is not read as drift).
 pub const FIG5_SETTLED_CHANGE: f64 = 0.01;
+/// The window of [`FIG5_SETTLED_CHANGE`], in iterations.
+pub const FIG5_WINDOW: usize = 50;
 
 /// Fig. 5 from our rows: every theta negative (viable), the curve settled
 /// by 300 iterations, and Discrete and HOOT at least 10 times slower to
@@ -331,15 +335,19 @@ pub fn fig5(ours: &[Fig5Row]) -> Comparison {
         .iter()
         .map(|o| {
             let end = o.mean_curve.len().min(PAPER_FIG5_SETTLED_BY);
-            let change = (end > 50).then(|| {
-                let (a, b) = (o.mean_curve[end - 51], o.mean_curve[end - 1]);
-                (b - a).abs() / b.abs().max(f64::MIN_POSITIVE)
+            let change = (end >= 2 * FIG5_WINDOW).then(|| {
+                let mean = |w: &[f64]| w.iter().sum::<f64>() / w.len() as f64;
+                let last = mean(&o.mean_curve[end - FIG5_WINDOW..end]);
+                let before = mean(&o.mean_curve[end - 2 * FIG5_WINDOW..end - FIG5_WINDOW]);
+                (last - before).abs() / last.abs().max(f64::MIN_POSITIVE)
             });
             let mut cells = vec![
                 number("viable %", o.viable_percent, PaperNumber::value(100.0), 0),
                 claim(
-                    "curve, last 50 it.",
-                    change.map_or("-".to_owned(), |c| format!("moves {:.2} %", 100.0 * c)),
+                    "curve drift",
+                    change.map_or("-".to_owned(), |c| {
+                        format!("{:.2} % (it. 251-300 against 201-250)", 100.0 * c)
+                    }),
                     "settled by 300 iterations (< 1 %)",
                     change.map(|c| c < FIG5_SETTLED_CHANGE),
                 ),
@@ -446,16 +454,15 @@ pub fn rendezvous(ours: &[MethodRecord]) -> Comparison {
                 PolicyKind::Hoot | PolicyKind::Discrete => vec![claim(
                     "met",
                     met_text,
-                    if o.policy == PolicyKind::Hoot {
-                        "fails: stops at 101.44 s"
+                    &if o.policy == PolicyKind::Hoot {
+                        format!("fails: stops at {PAPER_RENDEZVOUS_HOOT_STOP_S:.2} s")
                     } else {
-                        "fails, like HOOT"
+                        "fails, like HOOT".to_owned()
                     },
                     met.map(|met| !met),
                 )],
                 _ => vec![ours_only("met", met_text)],
             };
-            debug_assert!(PAPER_RENDEZVOUS_HOOT_STOP_S > 100.0);
             row(o.policy, cells)
         })
         .collect();

@@ -62,13 +62,13 @@ impl Verdict {
         }
     }
 
-    /// The mark shown beside a cell.
+    /// The mark shown beside a cell (none where the paper has no value).
     pub fn mark(self) -> &'static str {
         match self {
             Self::Within => "within",
             Self::Outside => "outside",
             Self::NotMeasured => "not measured",
-            Self::NoPaperValue => "not in paper",
+            Self::NoPaperValue => "",
         }
     }
 }

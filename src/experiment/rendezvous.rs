@@ -77,6 +77,15 @@ impl RendezvousExperimentParams {
         }
     }
 
+    /// Algorithm 1 with `kind` from `seed`, not yet run.
+    pub fn learner(
+        &self,
+        kind: PolicyKind,
+        seed: u64,
+    ) -> Result<Learner<RendezvousTask>, PolicyError> {
+        Learner::new(self.task()?, self.policy(kind), self.learn.clone(), seed)
+    }
+
     /// `d_u = 3 N + 2 M`.
     pub fn input_dim(&self) -> usize {
         self.task.model.input_dim()
@@ -132,13 +141,7 @@ pub fn learn(
     now: &dyn Fn() -> f64,
 ) -> Result<LearnedTheta, PolicyError> {
     let t0 = now();
-    let learner = Learner::new(
-        params.task()?,
-        params.policy(kind),
-        params.learn.clone(),
-        seed,
-    )?;
-    let outcome = learner.run();
+    let outcome = params.learner(kind, seed)?.run();
     Ok(LearnedTheta {
         policy: kind,
         outcome,
@@ -297,11 +300,9 @@ pub fn method_run(
             theta_source(kind).label()
         )));
     }
-    let task = params.task()?;
-    let start = task.start_state();
-    let learner = Learner::new(task, params.policy(kind), params.learn.clone(), seed)?;
+    let start = params.task()?.start_state();
     Ok(LearnThenPlan::new(
-        learner,
+        params.learner(kind, seed)?,
         PlanRule::IfViable { or_finite: false },
         start,
         params.rollout.clone(),

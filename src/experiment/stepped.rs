@@ -188,3 +188,56 @@ impl<T: Task> LearnThenPlan<T> {
         (outcome, self.trajectory)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::experiment::cargo::{self, CargoExperimentParams, TrialRun};
+    use crate::policy::PolicyKind;
+
+    #[test]
+    fn a_trial_stepped_in_small_parts_is_the_trial_run_at_once() {
+        let mut params = CargoExperimentParams::default();
+        params.learn.n_s = 60;
+        params.learn.max_iterations = 25;
+        params.plan_non_viable = true;
+        let kind = PolicyKind::ConvexSum;
+        let whole = cargo::trial(&params, kind, 3, &|| 0.0).unwrap();
+        let mut run = TrialRun::new(&params, kind, 3, cargo::table3_rule(&params)).unwrap();
+        let mut steps = 0;
+        let mut last = 0.0;
+        while run.step(7, &|| 0.0).unwrap() != Phase::Done {
+            let progress = run.stepper().progress();
+            assert!(
+                progress >= last && progress <= 1.0,
+                "{progress} after {last}"
+            );
+            last = progress;
+            steps += 1;
+        }
+        let (parts, trajectory) = run.finish();
+        // 25 iterations of 60 states in parts of 7, then one step per decision.
+        assert!(steps > 25 * 9, "{steps} steps");
+        assert_eq!(parts.learning, whole.learning);
+        assert_eq!(parts.metrics, whole.metrics);
+        assert!(parts.metrics.is_some());
+        assert_eq!(
+            trajectory.map(|t| t.rows.len()),
+            parts.metrics.map(|m| m.steps + 1)
+        );
+    }
+
+    #[test]
+    fn learning_only_plans_nothing() {
+        let mut params = CargoExperimentParams::default();
+        params.learn.n_s = 40;
+        params.learn.max_iterations = 5;
+        let mut run = TrialRun::new(&params, PolicyKind::Manhattan, 1, PlanRule::Never).unwrap();
+        run.run(&|| 0.0).unwrap();
+        assert_eq!(run.stepper().phase(), Phase::Done);
+        assert_eq!(run.stepper().progress(), 1.0);
+        let (record, trajectory) = run.finish();
+        assert_eq!(record.learning.iterations, 5);
+        assert!(record.metrics.is_none() && trajectory.is_none());
+    }
+}
