@@ -147,6 +147,7 @@ fn cli_refuses_bad_arguments_with_status_two_and_one_line() {
         &["plan", "--start", "1,2"],
         &["table3", "--trials", "0"],
         &["fig5", "--trials", "0"],
+        &["table3", "--seed", "18446744073709551615", "--trials", "2"],
         &["table4", "--lag", "-1"],
         &["learn", "--params", "/nonexistent/params.json"],
     ];

@@ -457,6 +457,14 @@ impl TrialArgs {
         if self.trials == 0 || self.trials > 100_000 {
             return Err(CliError::Input("--trials must be in [1, 100000]".into()));
         }
+        if self.seed.checked_add(self.trials).is_none() {
+            return Err(CliError::Input(format!(
+                "--seed {} + --trials {} passes the largest seed, {}",
+                self.seed,
+                self.trials,
+                u64::MAX
+            )));
+        }
         parse_policies(&self.policies)
     }
 }
@@ -477,24 +485,46 @@ fn stat_json(s: cargo::Stat) -> serde_json::Value {
     json!({"mean": s.mean, "sd": s.sd})
 }
 
+/// `trial(kind, seed)` for every policy and the seeds `seed..seed + trials`,
+/// all in one parallel pool (no thread idles between policies); the
+/// results per policy, in seed order.
+fn trials_per_policy<R: Send>(
+    kinds: &[PolicyKind],
+    trials: u64,
+    seed: u64,
+    trial: impl Fn(PolicyKind, u64) -> Result<R, PolicyError> + Sync,
+) -> Result<Vec<Vec<R>>, PolicyError> {
+    let jobs: Vec<(usize, u64)> = (0..kinds.len())
+        .flat_map(|k| (0..trials).map(move |i| (k, i)))
+        .collect();
+    let results: Vec<R> = jobs
+        .into_par_iter()
+        .map(|(k, i)| trial(kinds[k], seed + i))
+        .collect::<Result<_, _>>()?;
+    let mut per_policy: Vec<Vec<R>> = kinds.iter().map(|_| Vec::new()).collect();
+    let mut results = results.into_iter();
+    for out in &mut per_policy {
+        out.extend(results.by_ref().take(trials as usize));
+    }
+    Ok(per_policy)
+}
+
 pub fn table3(args: Table3Args) -> Result<(), CliError> {
     let kinds = args.runs.kinds()?;
     let params = args.cargo.resolve()?;
     let bar = progress(args.runs.trials * kinds.len() as u64, "table3");
     let origin = Instant::now();
     let now = || origin.elapsed().as_secs_f64();
-    let mut rows = Vec::new();
-    for &kind in &kinds {
-        let records: Result<Vec<_>, PolicyError> = (0..args.runs.trials)
-            .into_par_iter()
-            .map(|i| {
-                let r = cargo::trial(&params, kind, args.runs.seed + i, &now);
-                bar.inc(1);
-                r
-            })
-            .collect();
-        rows.push(Table3Row::summarize(kind, &records?));
-    }
+    let records = trials_per_policy(&kinds, args.runs.trials, args.runs.seed, |kind, seed| {
+        let r = cargo::trial(&params, kind, seed, &now);
+        bar.inc(1);
+        r
+    })?;
+    let rows: Vec<_> = kinds
+        .iter()
+        .zip(&records)
+        .map(|(&kind, records)| Table3Row::summarize(kind, records))
+        .collect();
     bar.finish_and_clear();
     let wall_s = now();
     if args.json {
@@ -577,20 +607,17 @@ pub fn fig5(args: Fig5Args) -> Result<(), CliError> {
     let kinds = args.runs.kinds()?;
     let params = args.cargo.resolve()?;
     let bar = progress(args.runs.trials * kinds.len() as u64, "fig5");
-    let mut rows = Vec::new();
-    for &kind in &kinds {
-        let runs: Result<Vec<_>, PolicyError> = (0..args.runs.trials)
-            .into_par_iter()
-            .map(|i| {
-                let t0 = Instant::now();
-                let r = cargo::learn(&params, kind, args.runs.seed + i)
-                    .map(|o| (o, t0.elapsed().as_secs_f64()));
-                bar.inc(1);
-                r
-            })
-            .collect();
-        rows.push(Fig5Row::summarize(kind, &runs?));
-    }
+    let runs = trials_per_policy(&kinds, args.runs.trials, args.runs.seed, |kind, seed| {
+        let t0 = Instant::now();
+        let r = cargo::learn(&params, kind, seed).map(|o| (o, t0.elapsed().as_secs_f64()));
+        bar.inc(1);
+        r
+    })?;
+    let rows: Vec<_> = kinds
+        .iter()
+        .zip(&runs)
+        .map(|(&kind, runs)| Fig5Row::summarize(kind, runs))
+        .collect();
     bar.finish_and_clear();
     if let Some(dir) = &args.out {
         std::fs::create_dir_all(dir)
