@@ -175,6 +175,18 @@ function main() {
     ["one Table 3 trial (learn + plan from 3 m)", "median"],
     POLICIES.slice(0, 3).map(([k, l]) => [l, time(get(`cargo_table3_trial/${k}`))]),
   );
+  // Table 3 is learning, mostly: 100 trials x 300 iterations x n_s = 1000 states x (a decision's
+  // samples + the transition), each one sample of Q, spread over the cores.
+  const table3LimitS = (keys) => keys.reduce((sum, k) => {
+    const samples = POLICIES.find(([key]) => key === k)[2](3) + 1;
+    return sum + 100 * 300 * 1000 * samples * (step ?? NaN);
+  }, 0) / 1e9 / (run.cpus || 1);
+  const axialLimitS = table3LimitS(["manhattan", "axial_sum", "convex_sum"]);
+  const baselinesLimitS = table3LimitS(["discrete", "hoot"]);
+  p(`The physical limit of Table 3 (100 trials, learning only: samples x one sample, over ${run.cpus ?? "?"} cores):`);
+  p(`${axialLimitS.toFixed(1)} s for the three axial policies, ${(baselinesLimitS / 60).toFixed(1)} min for Discrete and HOOT` +
+    `${baselinesLimitS > 300 ? " (over the 5 min goal: no implementation of these policies can meet it here)" : ""}.`);
+  p();
   if (run.table3_axial_s !== undefined) {
     p(`Table 3 for the three axial policies, 100 trials (\`${run.table3_axial_command}\`): ` +
       `${run.table3_axial_s.toFixed(1)} s wall on ${run.cpus} cores; goal <= 10 s: ${verdict(run.table3_axial_s <= 10)}.`);
