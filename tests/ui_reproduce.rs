@@ -11,7 +11,7 @@
 use cafvi_lab::app::{button_label, panels, result_heading, LabApp, StartUp};
 use cafvi_lab::experiment::paper_numbers::{Experiment, PAPER_TABLE2, PAPER_TABLE3};
 use cafvi_lab::policy::PolicyKind;
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 use egui_kittest::Harness;
 
 mod support;
@@ -155,7 +155,13 @@ fn every_other_button_runs_and_judges_its_cells() {
             >= 3,
         "{shown:?}"
     );
-    // The rendezvous: Convex Sum meets.
+    // Table 4, open loop, Convex Sum learned with seed 0: REPRODUCTION.md's
+    // `cafvi table4 --seed 0` row (7.86 deg against the flights' 12.36;
+    // 0.00300 J against 0.0031).
+    assert!(shown.iter().any(|l| l == "7.86  [outside]"), "{shown:?}");
+    assert!(shown.iter().any(|l| l == "0.0030  [within]"), "{shown:?}");
+    // The rendezvous: Convex Sum meets in REPRODUCTION.md's 7.90 s.
+    assert!(shown.iter().any(|l| l == "7.90  [within]"), "{shown:?}");
     assert!(
         shown
             .iter()
@@ -166,4 +172,26 @@ fn every_other_button_runs_and_judges_its_cells() {
         eprintln!("{shown:?}");
     }
     screenshot(&mut h, "reproduce_all");
+}
+
+#[test]
+fn a_run_can_be_cancelled() {
+    let settings = r#"{"trials": 5, "policies": ["manhattan"]}"#;
+    let mut h = harness(stored("reproduce", settings));
+    h.get_by_label(&button_label(Experiment::Table3)).click();
+    for _ in 0..5 {
+        h.step();
+    }
+    assert!(progress_percent(&h).is_some(), "a run under way");
+    let table2 = button_label(Experiment::Table2);
+    assert!(
+        h.get_by_label(&table2).accesskit_node().is_disabled(),
+        "one run at a time"
+    );
+    h.get_by_label("Cancel").click();
+    h.step();
+    h.step();
+    assert!(has_label_starting(&h, "Last run: cancelled"));
+    assert!(progress_percent(&h).is_none());
+    assert!(!has_label_starting(&h, &result_heading(Experiment::Table3)));
 }

@@ -6,14 +6,16 @@
 //! ([`Fig3Job`]); Fig. 4 times decisions batch by batch ([`Fig4Job`]);
 //! Table 3, Fig. 5 and Table 4 step one cargo trial at a time
 //! ([`TrialRun`]: a part of a learning iteration, or one planning decision,
-//! per step); the rendezvous steps one policy's learning and plan at a time
+//! per step; Table 4 then flies each plan on the plant, [`Flight`], one
+//! 50 Hz step per step); the rendezvous steps one policy's learning and plan at a time
 //! ([`rendezvous::method_run`]).
 
 use super::fig3_job::Fig3Job;
 use super::fig4_job::{Fig4Job, Fig4Plan};
 use super::timed_learner::decisions_per_call;
 use crate::experiment::cargo::{
-    self as cargo, CargoExperimentParams, Fig5Row, FlightParams, Table3Row, TrialRecord, TrialRun,
+    self as cargo, CargoExperimentParams, Fig5Row, Flight, FlightParams, Table3Row, Table4Row,
+    TrialRecord, TrialRun,
 };
 use crate::experiment::compare::{self, Comparison};
 use crate::experiment::fig3::Fig3Params;
@@ -55,6 +57,11 @@ struct Trials {
     units: Vec<(PolicyKind, u64)>,
     current: Option<TrialRun>,
     done: Vec<TrialDone>,
+    /// Table 4: each finished trial's plan flown on the plant, one 50 Hz
+    /// step of the flight per step (`None` for Table 3 and Fig. 5).
+    flights: Option<Vec<Table4Row>>,
+    /// The flight under way.
+    flying: Option<Flight>,
 }
 
 /// Rendezvous methods one after the other.
@@ -99,6 +106,7 @@ impl ReproduceJob {
             Ok(kinds)
         };
         let trials = |rule: PlanRule, count: usize| -> Result<Work, String> {
+            let flights = (experiment == Experiment::Table4).then(Vec::new);
             if count == 0 {
                 return Err("at least one trial is needed".to_owned());
             }
@@ -113,6 +121,8 @@ impl ReproduceJob {
                     .collect(),
                 current: None,
                 done: Vec::new(),
+                flights,
+                flying: None,
             })))
         };
         let work = match experiment {
@@ -182,6 +192,19 @@ impl ReproduceJob {
                 )
             }
             Work::Trials(t) => {
+                if let (Some(flights), true) =
+                    (&t.flights, t.units.is_empty() && t.current.is_none())
+                {
+                    let all = t.done.len();
+                    let part = t.flying.as_ref().map_or(0.0, Flight::progress);
+                    return (
+                        ((flights.len() as f64 + part) / all.max(1) as f64) as f32,
+                        format!(
+                            "flight {} of {all} on the plant",
+                            (flights.len() + 1).min(all)
+                        ),
+                    );
+                }
                 let all = t.done.len() + t.units.len() + usize::from(t.current.is_some());
                 let current = t.current.as_ref();
                 let part = current.map_or(0.0, |r| r.stepper().progress());
@@ -289,18 +312,7 @@ impl ReproduceJob {
                     })
                     .collect::<Vec<_>>(),
             ),
-            (Work::Trials(t), _) => {
-                let flight = FlightParams::default();
-                let rows = t
-                    .done
-                    .iter()
-                    .map(|(k, record, trajectory)| {
-                        cargo::table4_of(&t.params, &flight, *k, record, trajectory.as_ref())
-                    })
-                    .collect::<Result<Vec<_>, _>>()
-                    .map_err(|e| e.to_string())?;
-                compare::table4(&rows)
-            }
+            (Work::Trials(t), _) => compare::table4(t.flights.as_deref().unwrap_or_default()),
             (Work::Meetings(m), _) => compare::rendezvous(&m.done),
         })
     }
@@ -310,6 +322,35 @@ impl Trials {
     /// One step of the trial under way (starting the next one); returns
     /// whether all trials are done.
     fn step(&mut self, now: &dyn Fn() -> f64) -> Result<bool, String> {
+        if let Some(flights) = &mut self.flights {
+            if let Some((kind, record, trajectory)) = self.done.get(flights.len()) {
+                let Some(planned) = trajectory else {
+                    return Err(format!(
+                        "{}: learning diverged; nothing to fly",
+                        kind.label()
+                    ));
+                };
+                let flight = match &mut self.flying {
+                    Some(flight) => flight,
+                    None => self.flying.insert(
+                        Flight::new(
+                            &self.params,
+                            &FlightParams::default(),
+                            *kind,
+                            &record.learning.theta,
+                            planned,
+                            record.seed,
+                        )
+                        .map_err(|e| e.to_string())?,
+                    ),
+                };
+                if !flight.step() {
+                    let flown = self.flying.take().expect("a flight under way").finish();
+                    flights.push(Table4Row::of(*kind, record, planned, &flown));
+                }
+                return Ok(false);
+            }
+        }
         let run = match &mut self.current {
             Some(run) => run,
             None => {
@@ -329,7 +370,11 @@ impl Trials {
             let (record, trajectory) = run.finish();
             self.done.push((kind, record, trajectory));
         }
-        Ok(self.current.is_none() && self.units.is_empty())
+        let flown = self
+            .flights
+            .as_ref()
+            .is_none_or(|f| f.len() == self.done.len());
+        Ok(self.current.is_none() && self.units.is_empty() && flown)
     }
 
     /// The trials done, grouped by policy in the paper's order.

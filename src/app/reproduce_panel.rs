@@ -214,6 +214,10 @@ fn verdict_color(ui: &egui::Ui, verdict: Verdict) -> Color32 {
     }
 }
 
+/// A REPRODUCTION.md passage up to this long is shown whole; a longer one
+/// by the first sentence of each item, the whole behind a click.
+const WHOLE_PASSAGE_CHARS: usize = 700;
+
 /// The first sentence of each item of a REPRODUCTION.md passage.
 fn short_note(passage: &str) -> String {
     passage
@@ -238,7 +242,13 @@ fn comparison_ui(ui: &mut egui::Ui, experiment: Experiment, comparison: &Compari
         experiment.command()
     ));
     let why = why_ours_differ(experiment);
-    let short = why.as_deref().map(short_note);
+    let short = why.as_deref().map(|why| {
+        if why.len() <= WHOLE_PASSAGE_CHARS {
+            why.to_owned()
+        } else {
+            short_note(why)
+        }
+    });
     let Some(first) = comparison.rows.first() else {
         ui.label("no rows");
         return;
@@ -291,12 +301,15 @@ fn comparison_ui(ui: &mut egui::Ui, experiment: Experiment, comparison: &Compari
     if outside > 0 {
         if let (Some(short), Some(why)) = (short, why) {
             ui.label(RichText::new("Why ours differ (REPRODUCTION.md):").strong());
+            let whole = short == why;
             ui.label(short);
-            egui::CollapsingHeader::new("the whole passage")
-                .id_salt(("why", experiment.label()))
-                .show(ui, |ui| {
-                    ui.label(why);
-                });
+            if !whole {
+                egui::CollapsingHeader::new("the whole passage")
+                    .id_salt(("why", experiment.label()))
+                    .show(ui, |ui| {
+                        ui.label(why);
+                    });
+            }
         }
     }
 }

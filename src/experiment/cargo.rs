@@ -507,60 +507,142 @@ pub fn fly(
     planned: &Trajectory,
     seed: u64,
 ) -> Result<FlightRecord, PolicyError> {
-    flight.validate()?;
-    let task = params.task()?;
-    let system: &CargoSystem = task.system();
-    let policy = params.policy(kind);
-    let dt = system.dt_s();
-    let mut plant = CargoPlant::new(system.params(), &flight.disturbance())?;
-    let mut rng = StdRng::seed_from_u64(seed);
-    let mut x = planned
-        .rows
-        .first()
-        .map(|r| r.x.clone())
-        .unwrap_or_else(|| vec![0.0; STATE_DIM]);
-    let max_steps = match flight.mode {
-        FlightMode::OpenLoop => planned.rows.len().saturating_sub(1),
-        FlightMode::ClosedLoop => (params.rollout.max_duration_s / dt).round() as usize,
-    };
-    let mass = flight.load_mass_kg;
-    let mut energy = mass * system.relative_swing_energy_j_per_kg(&x);
-    let mut energy_j = 0.0;
-    let mut max_eta_rad = swing_norm(&x);
-    let mut states = vec![x.clone()];
-    let mut steps = 0;
-    while steps < max_steps {
-        if flight.mode == FlightMode::ClosedLoop && task.in_goal(&x) {
-            break;
+    let mut flying = Flight::new(params, flight, kind, theta, planned, seed)?;
+    while flying.step() {}
+    Ok(flying.finish())
+}
+
+/// A flight of [`fly`] in progress, one 50 Hz step at a time: a whole
+/// flight is hundreds of steps of 20 RK4 substeps, over a UI frame's budget.
+pub struct Flight {
+    task: CargoTask,
+    policy: Policy,
+    theta: Vec<f64>,
+    mode: FlightMode,
+    /// The planned inputs (open loop).
+    planned_u: Vec<Option<Vec<f64>>>,
+    plant: CargoPlant,
+    rng: StdRng,
+    x: Vec<f64>,
+    max_steps: usize,
+    steps: usize,
+    mass: f64,
+    energy: f64,
+    energy_j: f64,
+    max_eta_rad: f64,
+    states: Vec<Vec<f64>>,
+    stopped: bool,
+}
+
+impl Flight {
+    /// A flight of [`fly`], not started.
+    ///
+    /// # Errors
+    /// When the flight's or the experiment's parameters are refused.
+    pub fn new(
+        params: &CargoExperimentParams,
+        flight: &FlightParams,
+        kind: PolicyKind,
+        theta: &[f64],
+        planned: &Trajectory,
+        seed: u64,
+    ) -> Result<Self, PolicyError> {
+        flight.validate()?;
+        let task = params.task()?;
+        let system: &CargoSystem = task.system();
+        let plant = CargoPlant::new(system.params(), &flight.disturbance())?;
+        let x = planned
+            .rows
+            .first()
+            .map(|r| r.x.clone())
+            .unwrap_or_else(|| vec![0.0; STATE_DIM]);
+        let max_steps = match flight.mode {
+            FlightMode::OpenLoop => planned.rows.len().saturating_sub(1),
+            FlightMode::ClosedLoop => {
+                (params.rollout.max_duration_s / system.dt_s()).round() as usize
+            }
+        };
+        let mass = flight.load_mass_kg;
+        let energy = mass * system.relative_swing_energy_j_per_kg(&x);
+        Ok(Self {
+            policy: params.policy(kind),
+            theta: theta.to_vec(),
+            mode: flight.mode,
+            planned_u: planned.rows.iter().map(|r| r.u.clone()).collect(),
+            plant,
+            rng: StdRng::seed_from_u64(seed),
+            max_eta_rad: swing_norm(&x),
+            states: vec![x.clone()],
+            x,
+            max_steps,
+            steps: 0,
+            mass,
+            energy,
+            energy_j: 0.0,
+            stopped: false,
+            task,
+        })
+    }
+
+    /// One 50 Hz step; returns whether the flight goes on.
+    pub fn step(&mut self) -> bool {
+        let arrived = self.mode == FlightMode::ClosedLoop && self.task.in_goal(&self.x);
+        if self.stopped || self.steps >= self.max_steps || arrived {
+            self.stopped = true;
+            return false;
         }
-        let command: Vec<f64> = match flight.mode {
-            FlightMode::OpenLoop => planned.rows[steps]
-                .u
+        let command: Vec<f64> = match self.mode {
+            FlightMode::OpenLoop => self.planned_u[self.steps]
                 .clone()
                 .unwrap_or_else(|| vec![0.0; INPUT_DIM]),
-            FlightMode::ClosedLoop => decide(&task, &policy, theta, &x, &mut rng).u,
+            FlightMode::ClosedLoop => {
+                decide(
+                    &self.task,
+                    &self.policy,
+                    &self.theta,
+                    &self.x,
+                    &mut self.rng,
+                )
+                .u
+            }
         };
-        plant.draw_gust(&mut rng);
-        for _ in 0..plant.substeps() {
-            plant.substep(&command, &mut x);
-            let e = mass * system.relative_swing_energy_j_per_kg(&x);
-            energy_j += (e - energy).max(0.0);
-            energy = e;
-            max_eta_rad = max_eta_rad.max(swing_norm(&x));
+        let system = self.task.system();
+        self.plant.draw_gust(&mut self.rng);
+        for _ in 0..self.plant.substeps() {
+            self.plant.substep(&command, &mut self.x);
+            let e = self.mass * system.relative_swing_energy_j_per_kg(&self.x);
+            self.energy_j += (e - self.energy).max(0.0);
+            self.energy = e;
+            self.max_eta_rad = self.max_eta_rad.max(swing_norm(&self.x));
         }
-        if x.iter().any(|v| !v.is_finite()) {
-            break;
+        if self.x.iter().any(|v| !v.is_finite()) {
+            self.stopped = true;
+            return false;
         }
-        states.push(x.clone());
-        steps += 1;
+        self.states.push(self.x.clone());
+        self.steps += 1;
+        true
     }
-    Ok(FlightRecord {
-        t_s: steps as f64 * dt,
-        max_eta_rad,
-        energy_j,
-        completed: task.in_goal(&x),
-        states,
-    })
+
+    /// The share of the longest possible flight flown, in `[0, 1]`.
+    pub fn progress(&self) -> f64 {
+        if self.stopped {
+            1.0
+        } else {
+            self.steps as f64 / self.max_steps.max(1) as f64
+        }
+    }
+
+    /// What the flight measured.
+    pub fn finish(self) -> FlightRecord {
+        FlightRecord {
+            t_s: self.steps as f64 * self.task.system().dt_s(),
+            max_eta_rad: self.max_eta_rad,
+            energy_j: self.energy_j,
+            completed: self.task.in_goal(&self.x),
+            states: self.states,
+        }
+    }
 }
 
 fn swing_norm(x: &[f64]) -> f64 {
@@ -624,12 +706,24 @@ pub fn table4_of(
         trajectory,
         trial.seed,
     )?;
-    Ok(Table4Row {
-        policy: kind,
-        viable: trial.learning.viable,
-        planned: CargoMetrics::of(trajectory),
-        max_eta_deg: record.max_eta_rad.to_degrees(),
-        energy_j: record.energy_j,
-        flight_completed: record.completed,
-    })
+    Ok(Table4Row::of(kind, trial, trajectory, &record))
+}
+
+impl Table4Row {
+    /// The row of `kind` from its trial, the planned trajectory and its flight.
+    pub fn of(
+        kind: PolicyKind,
+        trial: &TrialRecord,
+        planned: &Trajectory,
+        flight: &FlightRecord,
+    ) -> Self {
+        Self {
+            policy: kind,
+            viable: trial.learning.viable,
+            planned: CargoMetrics::of(planned),
+            max_eta_deg: flight.max_eta_rad.to_degrees(),
+            energy_j: flight.energy_j,
+            flight_completed: flight.completed,
+        }
+    }
 }
