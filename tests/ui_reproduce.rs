@@ -95,6 +95,35 @@ fn table2_runs_over_frames_and_marks_each_cell() {
         "{shown:?}"
     );
     screenshot(&mut h, "reproduce_table2");
+
+    // On a phone held upright the controls fold above the content.
+    let mut phone = support::ui::lab(
+        panels(),
+        StartUp {
+            url_hash: Some("reproduce".into()),
+            ..StartUp::default()
+        },
+        [390.0, 844.0],
+    );
+    phone.step();
+    phone.get_by_label("Show controls").click();
+    phone.step();
+    run(&mut phone, Experiment::Table2, 5000);
+    phone.get_by_label("Hide controls").click();
+    phone.run_steps(3);
+    screenshot(&mut phone, "reproduce_table2_phone");
+}
+
+#[test]
+fn out_of_range_stored_settings_are_refused_with_a_note() {
+    let h = harness(stored("reproduce", r#"{"trials": 0, "policies": ["hoo"]}"#));
+    assert!(
+        labels(&h)
+            .iter()
+            .any(|l| l.contains("trials must be in 1..=100")),
+        "{:?}",
+        labels(&h)
+    );
 }
 
 #[test]

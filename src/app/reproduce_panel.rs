@@ -173,7 +173,14 @@ impl Panel for ReproducePanel {
     }
 
     fn load_settings(&mut self, settings: serde_json::Value) -> Result<(), String> {
-        self.settings = serde_json::from_value(settings).map_err(|e| e.to_string())?;
+        let earlier = std::mem::replace(
+            &mut self.settings,
+            serde_json::from_value(settings).map_err(|e| e.to_string())?,
+        );
+        if let Some(problem) = self.settings_problem() {
+            self.settings = earlier;
+            return Err(problem);
+        }
         Ok(())
     }
 
@@ -249,6 +256,32 @@ fn comparison_ui(ui: &mut egui::Ui, experiment: Experiment, comparison: &Compari
             short_note(why)
         }
     });
+    // Table 3's seven columns are wider than a phone: the table scrolls
+    // sideways, the text around it wraps.
+    egui::ScrollArea::horizontal()
+        .id_salt(("reproduce table", experiment.label()))
+        .show(ui, |ui| {
+            table_ui(ui, experiment, comparison, short.as_deref())
+        });
+    if outside > 0 {
+        if let (Some(short), Some(why)) = (short, why) {
+            ui.label(RichText::new("Why ours differ (REPRODUCTION.md):").strong());
+            let whole = short == why;
+            ui.label(short);
+            if !whole {
+                egui::CollapsingHeader::new("the whole passage")
+                    .id_salt(("why", experiment.label()))
+                    .show(ui, |ui| {
+                        ui.label(why);
+                    });
+            }
+        }
+    }
+}
+
+/// The table of one result: per row ours (marked, with `why` on hovering
+/// a cell outside the spread) over the paper's.
+fn table_ui(ui: &mut egui::Ui, experiment: Experiment, comparison: &Comparison, why: Option<&str>) {
     let Some(first) = comparison.rows.first() else {
         ui.label("no rows");
         return;
@@ -281,12 +314,9 @@ fn comparison_ui(ui: &mut egui::Ui, experiment: Experiment, comparison: &Compari
                     } else {
                         format!("{}  [{mark}]", cell.ours)
                     };
-                    let text = RichText::new(shown).color(color);
-                    let response = ui.label(text);
-                    if cell.verdict == Verdict::Outside {
-                        if let Some(short) = &short {
-                            response.on_hover_text(short);
-                        }
+                    let response = ui.label(RichText::new(shown).color(color));
+                    if let (Verdict::Outside, Some(why)) = (cell.verdict, why) {
+                        response.on_hover_text(why);
                     }
                 }
                 ui.end_row();
@@ -298,20 +328,6 @@ fn comparison_ui(ui: &mut egui::Ui, experiment: Experiment, comparison: &Compari
                 ui.end_row();
             }
         });
-    if outside > 0 {
-        if let (Some(short), Some(why)) = (short, why) {
-            ui.label(RichText::new("Why ours differ (REPRODUCTION.md):").strong());
-            let whole = short == why;
-            ui.label(short);
-            if !whole {
-                egui::CollapsingHeader::new("the whole passage")
-                    .id_salt(("why", experiment.label()))
-                    .show(ui, |ui| {
-                        ui.label(why);
-                    });
-            }
-        }
-    }
 }
 
 #[cfg(test)]
