@@ -223,4 +223,13 @@ fn a_run_can_be_cancelled() {
     assert!(has_label_starting(&h, "Last run: cancelled"));
     assert!(progress_percent(&h).is_none());
     assert!(!has_label_starting(&h, &result_heading(Experiment::Table3)));
+    // R cancels too.
+    h.get_by_label(&button_label(Experiment::Fig5)).click();
+    h.step();
+    assert!(progress_percent(&h).is_some(), "a run under way");
+    h.key_press(egui::Key::R);
+    h.step();
+    h.step();
+    assert!(progress_percent(&h).is_none());
+    assert!(!has_label_starting(&h, &result_heading(Experiment::Fig5)));
 }

@@ -7,6 +7,7 @@
 //! the reason is REPRODUCTION.md's own
 //! ([`crate::experiment::paper_numbers::why_ours_differ`]).
 
+use super::export::table_buttons_ui;
 use super::fields::refusal_ui;
 use super::frame_stats::WORK_BUDGET;
 use super::palette::{policy_checkboxes_ui, policy_label_ui};
@@ -63,6 +64,12 @@ pub struct ReproducePanel {
 }
 
 impl ReproducePanel {
+    /// Drops the run under way (the button Cancel, the key R).
+    fn cancel(&mut self) {
+        self.job = None;
+        self.progress = (0.0, "cancelled".to_owned());
+    }
+
     fn start(&mut self, experiment: Experiment) {
         let request = RunRequest {
             experiment,
@@ -98,7 +105,7 @@ impl Panel for ReproducePanel {
             Ok(Some(comparison)) => {
                 let took = job.compute_s;
                 self.results.insert(job.experiment(), (comparison, took));
-                self.progress = (1.0, "done".to_owned());
+                self.progress = (1.0, format!("{} done", job.experiment().label()));
                 self.job = None;
             }
             Ok(None) => {
@@ -138,8 +145,7 @@ impl Panel for ReproducePanel {
             }
         }
         if running && ui.button("Cancel").clicked() {
-            self.job = None;
-            self.progress = (0.0, "cancelled".to_owned());
+            self.cancel();
         }
     }
 
@@ -202,8 +208,8 @@ impl Panel for ReproducePanel {
     fn run_command(&mut self, command: RunCommand) -> bool {
         // R cancels the run under way; a run is not paused or stepped.
         let running = self.job.is_some();
-        if command == RunCommand::Reset {
-            self.job = None;
+        if running && command == RunCommand::Reset {
+            self.cancel();
         }
         running && command == RunCommand::Reset
     }
@@ -248,6 +254,10 @@ fn comparison_ui(ui: &mut egui::Ui, experiment: Experiment, comparison: &Compari
         within + outside,
         experiment.command()
     ));
+    ui.horizontal(|ui| {
+        let name = format!("reproduce-{}", experiment.label());
+        table_buttons_ui(ui, &name, || comparison.table());
+    });
     let why = why_ours_differ(experiment);
     let short = why.as_deref().map(|why| {
         if why.len() <= WHOLE_PASSAGE_CHARS {

@@ -48,6 +48,30 @@ pub struct Comparison {
 }
 
 impl Comparison {
+    /// One line per cell (row, column, ours, the paper's, verdict): the
+    /// lab's CSV/JSON export of a result.
+    pub fn table(&self) -> crate::table::Table {
+        let mut table =
+            crate::table::Table::new(&["experiment", "row", "column", "ours", "paper", "verdict"]);
+        for row in &self.rows {
+            for cell in &row.cells {
+                table.push(
+                    [
+                        self.experiment.label(),
+                        &row.label,
+                        cell.column,
+                        &cell.ours,
+                        &cell.paper,
+                        cell.verdict.mark(),
+                    ]
+                    .map(|s| serde_json::Value::String(s.to_owned()))
+                    .to_vec(),
+                );
+            }
+        }
+        table
+    }
+
     /// Cells with `verdict`.
     pub fn count(&self, verdict: Verdict) -> usize {
         self.rows
@@ -515,6 +539,12 @@ mod tests {
         assert_eq!(c.rows[0].cells[1].paper, "168.74");
         assert_eq!(c.rows[0].cells[1].ours, "24.83");
         assert_eq!(table2(None).count(Verdict::NotMeasured), 12);
+        let csv = c.table().to_csv();
+        assert_eq!(csv.lines().count(), 1 + 12, "{csv}");
+        assert!(
+            csv.contains("Table 2,Manhattan,max dQ,24.83,168.74,outside"),
+            "{csv}"
+        );
     }
 
     #[test]
