@@ -311,7 +311,9 @@ impl CargoRuns {
         let (noise, plant) = self.disturbance.resolve(self.task.system().params())?;
         let mut policy: Policy = self.params.policy(kind);
         if !noise.is_zero() {
-            policy.params.axis_samples = self.disturbance.axis_samples;
+            let k = self.disturbance.axis_samples;
+            policy.params.axis_samples = k;
+            policy.params.axis_sample_weights = noise.axis_sample_weights(k);
         }
         let plant: Option<Box<dyn Plant>> = match plant {
             Some(d) => Some(Box::new(

@@ -6,9 +6,12 @@
 //! view and a 3-D view ([`super::rendezvous_scene`]) with trails, the
 //! meeting point and swing indicators, beside Fig. 9c's accumulated reward.
 //! Changing N, M or the robots' acceleration limit re-learns. Beyond the
-//! paper: process noise and robots slower or faster than the model learned
-//! with ([`Disturbance`]) replan live from the playback time, with the
-//! regression axis maximum under noise.
+//! paper: process noise, wind gusts on every vehicle and load, a
+//! first-order actuator lag, a cable length other than the one learned with
+//! and robots slower or faster than the model ([`Disturbance`], flown by
+//! [`RendezvousPlant`]) replan live from the playback time, with the
+//! regression axis maximum under noise; the swing trace and the meeting
+//! marker show the learned controller's response.
 
 use super::fields::{refusal_ui, u64_field_ui};
 use super::frame_stats::WORK_BUDGET;
@@ -20,14 +23,14 @@ use super::{Nav, Panel, RunCommand};
 use crate::experiment::rendezvous::{fraction_along, RendezvousExperimentParams};
 use crate::learn::Learner;
 use crate::policy::{PolicyError, PolicyKind};
+use crate::system::cargo_plant::CargoDisturbance;
 use crate::system::noise::NoiseModel;
-use crate::system::plant::ModelPlant;
-use crate::system::rendezvous::RendezvousSystem;
+use crate::system::rendezvous_plant::{RendezvousDisturbance, RendezvousPlant};
 use crate::system::ControlAffine as _;
 use crate::task::rendezvous::{accumulated_reward, RendezvousMetrics, RendezvousTask};
 use crate::task::rollout::Rollout;
 use crate::task::Task as _;
-use egui_plot::{Legend, Line, Plot, PlotPoints};
+use egui_plot::{Legend, Line, MarkerShape, Plot, PlotPoints, Points, VLine};
 use web_time::Instant;
 
 /// One policy's plan, stepped over frames.
@@ -54,6 +57,9 @@ enum Stage {
 const PROCESS_NOISE_RANGE: std::ops::RangeInclusive<f64> = 0.0..=0.01;
 const ACCEL_SCALE_RANGE: std::ops::RangeInclusive<f64> = 0.25..=4.0;
 const AXIS_SAMPLES_RANGE: std::ops::RangeInclusive<usize> = 3..=21;
+const GUST_RANGE_M_S2: std::ops::RangeInclusive<f64> = 0.0..=2.0;
+const LAG_RANGE_S: std::ops::RangeInclusive<f64> = 0.01..=0.5;
+const CABLE_RANGE_M: std::ops::RangeInclusive<f64> = 0.2..=2.0;
 
 /// Beyond the paper: what the plans fly through that learning did not see.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -65,6 +71,14 @@ struct Disturbance {
     robot_accel_scale: f64,
     /// Samples per axis for the regression axis maximum under noise.
     axis_samples: usize,
+    /// Gust sd on every vehicle and its load, m/s^2.
+    gust_m_s2: f64,
+    /// Whether the vehicles' actuators lag.
+    lag_on: bool,
+    /// The lag's time constant, s.
+    lag_s: f64,
+    /// The plant's cable length, m (learned with the model's).
+    cable_length_m: f64,
 }
 
 impl Default for Disturbance {
@@ -73,6 +87,10 @@ impl Default for Disturbance {
             process_noise: 0.0,
             robot_accel_scale: 1.0,
             axis_samples: 7,
+            gust_m_s2: 0.0,
+            lag_on: false,
+            lag_s: 0.05,
+            cable_length_m: crate::system::cargo::CargoParams::default().cable_length_m,
         }
     }
 }
@@ -98,7 +116,38 @@ impl Disturbance {
                 self.axis_samples
             ));
         }
+        if !GUST_RANGE_M_S2.contains(&self.gust_m_s2) {
+            return Some(format!(
+                "the gust sd must be in {GUST_RANGE_M_S2:?} m/s^2, got {}",
+                self.gust_m_s2
+            ));
+        }
+        if !LAG_RANGE_S.contains(&self.lag_s) {
+            return Some(format!(
+                "the actuator lag must be in {LAG_RANGE_S:?} s, got {}",
+                self.lag_s
+            ));
+        }
+        if !CABLE_RANGE_M.contains(&self.cable_length_m) {
+            return Some(format!(
+                "the plant's cable length must be in {CABLE_RANGE_M:?} m, got {}",
+                self.cable_length_m
+            ));
+        }
         None
+    }
+
+    /// The plant's disturbance against the model of constants `model`.
+    fn plant(&self, model: &crate::system::rendezvous::RendezvousParams) -> RendezvousDisturbance {
+        let cable = self.cable_length_m;
+        RendezvousDisturbance {
+            vehicle: CargoDisturbance {
+                cable_length_m: (cable != model.vehicle.cable_length_m).then_some(cable),
+                actuator_lag_s: self.lag_on.then_some(self.lag_s),
+                ..CargoDisturbance::gusts(self.gust_m_s2)
+            },
+            robot_accel_scale: self.robot_accel_scale,
+        }
     }
 }
 
@@ -256,9 +305,12 @@ impl RendezvousPanel {
             .as_ref()
             .ok_or_else(|| PolicyError("no task".into()))?;
         let d = self.disturbance;
+        let d_x = task.system().state_dim();
+        let noise = NoiseModel::uniform(d_x, d.process_noise, 0.0);
         let mut policy = self.params.policy(kind);
         if d.process_noise > 0.0 {
             policy.params.axis_samples = d.axis_samples;
+            policy.params.axis_sample_weights = noise.axis_sample_weights(d.axis_samples);
         }
         let mut rollout = Rollout::new(
             task.clone(),
@@ -268,15 +320,11 @@ impl RendezvousPanel {
             self.params.rollout.clone(),
             self.seed,
         )?;
-        let d_x = task.system().state_dim();
-        rollout.set_noise(NoiseModel::uniform(d_x, d.process_noise, 0.0), self.seed)?;
-        if d.robot_accel_scale != 1.0 {
-            let mut model = self.params.task.model.clone();
-            model.robot_input_bound_m_s2 *= d.robot_accel_scale;
-            for bound in &mut model.robot_input_bounds_m_s2 {
-                *bound *= d.robot_accel_scale;
-            }
-            rollout.set_plant(Some(Box::new(ModelPlant(RendezvousSystem::new(model)?))));
+        rollout.set_noise(noise, self.seed)?;
+        let model = &self.params.task.model;
+        let plant = d.plant(model);
+        if !plant.is_none() {
+            rollout.set_plant(Some(Box::new(RendezvousPlant::new(model, &plant)?)));
         }
         if let Some((trajectory, rows)) = previous {
             rollout.resume_from(trajectory, rows)?;
@@ -398,16 +446,55 @@ impl RendezvousPanel {
             ui.colored_label(
                 policy_color(plan.kind),
                 format!(
-                    "{}: {state}; computed in {:.3} s; max swing {:.1} deg",
+                    "{}: {state}; computed in {:.3} s; max swing {:.1} deg, {:.1} deg at the end",
                     plan.kind.label(),
                     plan.compute_s,
-                    m.max_eta_rad.to_degrees()
+                    m.max_eta_rad.to_degrees(),
+                    plan.rollout
+                        .trajectory()
+                        .rows
+                        .last()
+                        .map_or(0.0, |r| task.max_swing_rad(&r.x).to_degrees())
                 ),
             );
         }
         for reason in &self.skipped {
             ui.label(format!("Skipped: {reason}"));
         }
+    }
+
+    /// The swing trace: the largest load swing `|eta|` of any vehicle over
+    /// time per plan, the playback time, and where the agents met.
+    fn swing_plot_ui(&self, ui: &mut egui::Ui) {
+        let Some(task) = &self.task else { return };
+        let weak = ui.visuals().weak_text_color();
+        Plot::new("rendezvous_swing")
+            .height(180.0)
+            // Base 5: swings of a few degrees get labels at 0, 5, 10.
+            .y_grid_spacer(egui_plot::log_grid_spacer(5))
+            .legend(Legend::default())
+            .x_axis_label("t (s)")
+            .y_axis_label("largest load swing |eta| (deg)")
+            .show(ui, |plot| {
+                for plan in &self.plans {
+                    let trajectory = plan.rollout.trajectory();
+                    let colour = policy_color(plan.kind);
+                    let swing = |r: &crate::task::rollout::TrajectoryRow| {
+                        [r.t_s, task.max_swing_rad(&r.x).to_degrees()]
+                    };
+                    let points: PlotPoints = trajectory.rows.iter().map(swing).collect();
+                    plot.line(Line::new(plan.kind.label(), points).color(colour));
+                    if let (true, Some(last)) = (trajectory.completed(), trajectory.rows.last()) {
+                        plot.points(
+                            Points::new(format!("{} met", plan.kind.label()), vec![swing(last)])
+                                .shape(MarkerShape::Asterisk)
+                                .radius(9.0)
+                                .color(colour),
+                        );
+                    }
+                }
+                plot.vline(VLine::new("", self.t_s).color(weak));
+            });
     }
 
     fn reward_plot_ui(&self, ui: &mut egui::Ui) {
@@ -598,7 +685,10 @@ impl Panel for RendezvousPanel {
             cols[1].label("3-D view (drag to orbit, scroll to zoom)");
             rendezvous_scene_ui(&mut cols[1], &task, plans, self.t_s, &mut self.camera);
         });
-        self.reward_plot_ui(ui);
+        ui.columns(2, |cols| {
+            self.reward_plot_ui(&mut cols[0]);
+            self.swing_plot_ui(&mut cols[1]);
+        });
     }
 }
 
@@ -626,6 +716,29 @@ fn disturbance_ui(ui: &mut egui::Ui, d: &mut Disturbance) -> bool {
         .add(
             egui::Slider::new(&mut d.axis_samples, AXIS_SAMPLES_RANGE)
                 .text("axis samples k under noise"),
+        )
+        .changed();
+    changed |= ui
+        .add(egui::Slider::new(&mut d.gust_m_s2, GUST_RANGE_M_S2).text("gust sd (m/s^2)"))
+        .on_hover_text("Wind gusts on every vehicle and its load, drawn per 50 Hz step")
+        .changed();
+    ui.horizontal(|ui| {
+        changed |= ui.checkbox(&mut d.lag_on, "actuator lag").changed();
+        changed |= ui
+            .add_enabled(
+                d.lag_on,
+                egui::Slider::new(&mut d.lag_s, LAG_RANGE_S)
+                    .logarithmic(true)
+                    .text("lag tau (s)"),
+            )
+            .changed();
+    });
+    changed |= ui
+        .add(
+            egui::Slider::new(&mut d.cable_length_m, CABLE_RANGE_M).text(format!(
+                "plant cable (m), learned {}",
+                crate::system::cargo::CargoParams::default().cable_length_m
+            )),
         )
         .changed();
     if ui.button("No disturbances").clicked() {

@@ -137,7 +137,8 @@ impl RobustnessParams {
                 self.cell_setup(sweep, level)?;
             }
         }
-        let noisy = self.with_noise_policy(&self.base.policy(PolicyKind::ConvexSum), true);
+        let some_noise = NoiseModel::uniform(STATE_DIM, 1.0, 0.0);
+        let noisy = self.with_noise_policy(&self.base.policy(PolicyKind::ConvexSum), &some_noise);
         for &kind in &self.policies {
             let policy = Policy {
                 kind,
@@ -180,11 +181,14 @@ impl RobustnessParams {
         Ok((noise, disturbance))
     }
 
-    /// `policy` with `axis_samples_noisy` samples per axis when `noisy`.
-    fn with_noise_policy(&self, policy: &Policy, noisy: bool) -> Policy {
+    /// `policy` with `axis_samples_noisy` samples per axis under `noise`,
+    /// weighted as its known process noise gives
+    /// ([`NoiseModel::axis_sample_weights`]).
+    fn with_noise_policy(&self, policy: &Policy, noise: &NoiseModel) -> Policy {
         let mut policy = policy.clone();
-        if noisy {
+        if !noise.is_zero() {
             policy.params.axis_samples = self.axis_samples_noisy;
+            policy.params.axis_sample_weights = noise.axis_sample_weights(self.axis_samples_noisy);
         }
         policy
     }
@@ -272,12 +276,12 @@ impl UnitRun {
             .copied()
             .unwrap_or(0.0);
         let noisy = params.learn_under_noise && level > 0.0;
-        let policy = params.with_noise_policy(&params.base.policy(unit.policy), noisy);
         let noise = if noisy {
             NoiseModel::uniform(STATE_DIM, level, 0.0)
         } else {
             NoiseModel::none()
         };
+        let policy = params.with_noise_policy(&params.base.policy(unit.policy), &noise);
         let learner = Learner::new(task.clone(), policy, params.base.learn.clone(), unit.seed)?
             .with_noise(noise, unit.seed)?;
         let mut cells = Vec::new();
@@ -365,7 +369,7 @@ impl UnitRun {
         let (noise, disturbance) = self.params.cell_setup(sweep, value)?;
         let policy = self
             .params
-            .with_noise_policy(&self.params.base.policy(self.unit.policy), !noise.is_zero());
+            .with_noise_policy(&self.params.base.policy(self.unit.policy), &noise);
         let plant: Option<Box<dyn Plant>> = if disturbance.is_none() {
             None
         } else {

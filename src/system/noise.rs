@@ -88,6 +88,29 @@ impl NoiseModel {
         self.process_is_zero() && self.observation_std.iter().all(|&s| s == 0.0)
     }
 
+    /// The weights of the weighted least-squares axis maximum
+    /// ([`crate::policy::axis::axis_maximum_regression`]) over `k` samples
+    /// per axis under this process noise; `None` without process noise (the
+    /// policy then takes eq. 12's three exact samples or an unweighted fit).
+    ///
+    /// Derivation: sample `j` of an axis is `q_j = V(D(x, u_j) + w_j)`,
+    /// `V = theta^T F` (eq. 7), `w_j ~ N(0, Sigma)`, `Sigma =
+    /// diag(process_std^2)`, drawn afresh per sample. With noise of standard
+    /// deviation `sigma_j` on the value samples, the best linear unbiased
+    /// fit is the weighted least squares with weights `1 / sigma_j^2`. To
+    /// first order (the delta method) `sigma_j^2 = grad V(D(x, u_j))^T Sigma
+    /// grad V(D(x, u_j))`. The known part, `Sigma`, is the same for every
+    /// sample: the noise is added to the state and does not depend on `u`.
+    /// The part that differs between samples, `grad V` at each sample's
+    /// noiseless next state, is unknown to a policy that only draws noisy
+    /// samples. So the weights the noise levels give are uniform (`1 /
+    /// sigma^2` for one common `sigma`, normalised here to 1), and the fit
+    /// with them equals the unweighted fit bit for bit. REPRODUCTION.md
+    /// measures how far the true per-sample variances are from uniform.
+    pub fn axis_sample_weights(&self, k: usize) -> Option<Vec<f64>> {
+        (!self.process_is_zero()).then(|| vec![1.0; k])
+    }
+
     /// Adds a process-noise draw to `x` in place.
     #[inline]
     pub fn perturb_process(&self, rng: &mut StdRng, x: &mut [f64]) {
@@ -154,6 +177,31 @@ mod tests {
         assert_eq!(a, draw(3));
         let sd = (a.iter().map(|v| v * v).sum::<f64>() / a.len() as f64).sqrt();
         assert!((sd - 0.5).abs() < 0.01, "sd {sd}");
+    }
+
+    #[test]
+    fn known_noise_levels_weigh_every_axis_sample_alike() {
+        use crate::policy::axis::axis_maximum_regression;
+        assert_eq!(NoiseModel::none().axis_sample_weights(7), None);
+        let noise = NoiseModel {
+            process_std: vec![1e-3, 5e-2, 0.0, 2.0],
+            observation_std: Vec::new(),
+        };
+        let w = noise.axis_sample_weights(7).unwrap();
+        assert_eq!(w, vec![1.0; 7]);
+        // So the weighted fit is the unweighted one, bit for bit.
+        let mut rng = StdRng::seed_from_u64(9);
+        for _ in 0..200 {
+            let t: Vec<f64> = (0..7).map(|j| -3.0 + j as f64).collect();
+            let q: Vec<f64> = t
+                .iter()
+                .map(|t| -0.7 * t * t + 0.4 * t + 0.1 * standard_normal(&mut rng))
+                .collect();
+            assert_eq!(
+                axis_maximum_regression(&t, &q, Some(&w), -3.0, 3.0),
+                axis_maximum_regression(&t, &q, None, -3.0, 3.0)
+            );
+        }
     }
 
     #[test]
