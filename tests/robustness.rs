@@ -2,6 +2,8 @@
 //! exactly; the undisturbed cells of the three sweeps agree with each other
 //! and with Table 3's trial (the deterministic path); noise changes the
 //! noisy cells; bad settings and flags are refused (CLI exit 2, one line).
+//! The rendezvous task (`--task rendezvous`) runs the same sweeps: its
+//! undisturbed cells are its deterministic plan, gusts change the flight.
 
 use cafvi_lab::experiment::cargo::{self, CargoExperimentParams};
 use cafvi_lab::experiment::robustness::{self, RobustnessParams, Sweep, UnitRun};
@@ -63,6 +65,62 @@ fn seeded_runs_repeat_and_undisturbed_cells_are_the_deterministic_trial() {
 }
 
 #[test]
+fn the_rendezvous_sweeps_run_and_their_undisturbed_cells_are_the_deterministic_plan() {
+    use cafvi_lab::experiment::rendezvous::{self, RendezvousExperimentParams};
+    use cafvi_lab::experiment::robustness::RobustnessTask;
+    let mut r = RendezvousExperimentParams::default();
+    r.learn.n_s = 150;
+    r.learn.max_iterations = 30;
+    r.rollout.max_duration_s = 20.0;
+    let p = RobustnessParams {
+        task: RobustnessTask::Rendezvous,
+        rendezvous: r.clone(),
+        policies: vec![PolicyKind::ConvexSum],
+        trials: 1,
+        seed: 1,
+        noise_levels: vec![0.0],
+        gusts_m_s2: vec![0.0, 0.5],
+        cable_lengths_m: vec![0.62, 1.0],
+        ..RobustnessParams::default()
+    };
+    let a = robustness::run(&p).unwrap();
+    // (Debug text: a cell where no trial met has NaN times.)
+    assert_eq!(
+        format!("{a:?}"),
+        format!("{:?}", robustness::run(&p).unwrap())
+    );
+    assert_eq!(a.cells.len(), 1 + 2 + 2);
+    let kind = PolicyKind::ConvexSum;
+    let unit = p.units()[0];
+    let record = UnitRun::new(&p, unit).unwrap().run().unwrap();
+    let learned = rendezvous::learn(&r, kind, unit.seed, &|| 0.0)
+        .unwrap()
+        .outcome;
+    assert_eq!(record.theta, learned.theta);
+    assert!(record.viable, "theta {:?}", record.theta);
+    let plan = rendezvous::plan(&r, kind, &learned.theta, unit.seed).unwrap();
+    let metrics = |sweep: Sweep, level: usize| {
+        record
+            .cells
+            .iter()
+            .find(|c| c.sweep == sweep && c.level == level)
+            .and_then(|c| c.metrics.clone())
+            .unwrap()
+    };
+    let calm = metrics(Sweep::Noise, 0);
+    assert_eq!(calm.steps + 1, plan.rows.len());
+    assert_eq!(calm.completed, plan.completed());
+    assert_eq!(calm, metrics(Sweep::Gust, 0));
+    assert_eq!(calm, metrics(Sweep::Cable, 0));
+    assert_ne!(calm, metrics(Sweep::Gust, 1), "gusts change the flight");
+    assert_ne!(
+        calm,
+        metrics(Sweep::Cable, 1),
+        "the cable changes the flight"
+    );
+}
+
+#[test]
 fn bad_settings_are_refused() {
     let bad = |f: &dyn Fn(&mut RobustnessParams)| {
         let mut p = small();
@@ -96,6 +154,17 @@ fn cli_refuses_bad_robustness_flags_with_status_two_and_one_line() {
         &["--lag-s", "1e9"],
         &["--trials", "0"],
         &["--policies", "greedy"],
+        &["--task", "rendezvous", "--gusts", "-1"],
+        &["--task", "rendezvous", "--gusts", "nan"],
+        &["--task", "rendezvous", "--gusts", "1e9"],
+        &["--task", "rendezvous", "--lag-s", "0"],
+        &["--task", "rendezvous", "--lag-s", "1e9"],
+        &["--task", "rendezvous", "--cable-lengths", "0"],
+        &["--task", "rendezvous", "--cable-lengths", "-0.5"],
+        &["--task", "rendezvous", "--vehicles", "0"],
+        &["--task", "rendezvous", "--plan-non-viable"],
+        &["--task", "mars"],
+        &["--vehicles", "2"],
     ];
     for args in cases {
         let out = Command::new(env!("CARGO_BIN_EXE_cafvi"))
@@ -146,4 +215,31 @@ fn cli_prints_json_cells() {
         assert!(cells[0].get(key).is_some(), "missing {key}");
     }
     assert_eq!(v["disturbance"]["actuator_lag_s"], 0.05);
+}
+
+#[test]
+fn cli_runs_the_rendezvous_task() {
+    let out = Command::new(env!("CARGO_BIN_EXE_cafvi"))
+        .args([
+            "robustness",
+            "--task=rendezvous",
+            "--trials=1",
+            "--policies=convex-sum",
+            "--noise-levels=0",
+            "--gusts=0.2",
+            "--cable-lengths=0.8",
+            "--lag-s=0.05",
+            "--n-s=100",
+            "--max-iterations=20",
+            "--max-duration=20",
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    assert!(stderr.starts_with("robustness: rendezvous, "), "{stderr}");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["task"], "rendezvous");
+    assert_eq!(v["cells"].as_array().unwrap().len(), 3);
 }

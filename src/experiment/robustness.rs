@@ -1,5 +1,5 @@
-//! Beyond the paper: where the learned cargo controller still holds under
-//! noise and model mismatch.
+//! Beyond the paper: where the learned cargo (or rendezvous) controller
+//! still holds under noise and model mismatch.
 //!
 //! Three sweeps, each against the same trials per policy:
 //! - **noise**: process noise of sd `sigma` on every state component per
@@ -12,24 +12,41 @@
 //! - **cable**: a plant cable length other than the 0.62 m learned with.
 //!
 //! Gusts, cable and the fixed `disturbance` (an actuator lag, a plant input
-//! bound) act on the plant only ([`crate::system::cargo_plant`]); the
+//! bound) act on the plant only ([`crate::system::cargo_plant`]; for the
+//! rendezvous on every vehicle, [`crate::system::rendezvous_plant`]); the
 //! policy keeps sampling the model it learned with. Success = the true
-//! state reached the goal set within the cap.
+//! state reached the goal set (the rendezvous: the agents met) within the
+//! cap. The rendezvous trials all start from SPEC's starts and differ in
+//! their learning and noise seeds.
 //!
 //! The work is cut into [`Unit`]s (a policy, a trial, a noise level to learn
 //! at), each steppable ([`UnitRun::step`]) so that the lab can spread it
 //! over frames and the CLI over threads.
 
 use super::cargo::{CargoExperimentParams, Stat};
-use crate::learn::{LearnOutcome, Learner};
+use super::rendezvous::RendezvousExperimentParams;
+use crate::learn::{LearnOutcome, LearnParams, Learner};
 use crate::policy::{Policy, PolicyError, PolicyKind};
-use crate::system::cargo::STATE_DIM;
 use crate::system::cargo_plant::{CargoDisturbance, CargoPlant};
 use crate::system::noise::NoiseModel;
 use crate::system::plant::Plant;
+use crate::system::rendezvous_plant::{RendezvousDisturbance, RendezvousPlant};
 use crate::task::cargo::{CargoMetrics, CargoTask};
-use crate::task::rollout::Rollout;
+use crate::task::rendezvous::{RendezvousMetrics, RendezvousTask};
+use crate::task::rollout::{Rollout, RolloutParams, Trajectory};
+use crate::task::Task;
 use serde::{Deserialize, Serialize};
+
+/// The task the experiment runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum RobustnessTask {
+    /// The cargo delivery (Sec. 4.2) with `base`'s settings.
+    #[default]
+    Cargo,
+    /// The rendezvous (Sec. 4.3) with `rendezvous`'s settings.
+    Rendezvous,
+}
 
 /// Which parameter a sweep varies.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -61,8 +78,13 @@ impl Sweep {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct RobustnessParams {
-    /// Task, learning, planning, policy settings and starts.
+    /// The task swept.
+    pub task: RobustnessTask,
+    /// Task, learning, planning, policy settings and starts (cargo).
     pub base: CargoExperimentParams,
+    /// The same for the rendezvous (its `task.model.vehicle` is each
+    /// vehicle's model, which the gusts, lag and cable disturb).
+    pub rendezvous: RendezvousExperimentParams,
     /// The policies compared.
     pub policies: Vec<PolicyKind>,
     /// Trials per policy and level (trial `i` uses seed `seed + i`).
@@ -90,7 +112,9 @@ pub struct RobustnessParams {
 impl Default for RobustnessParams {
     fn default() -> Self {
         Self {
+            task: RobustnessTask::Cargo,
             base: CargoExperimentParams::default(),
+            rendezvous: RendezvousExperimentParams::default(),
             policies: PolicyKind::AXIAL.to_vec(),
             trials: 10,
             seed: 0,
@@ -112,7 +136,10 @@ impl RobustnessParams {
     /// Checks every field: levels finite, non-negative (cable lengths
     /// positive), at most [`MAX_LEVELS`] per sweep; `k` in [3, 64].
     pub fn validate(&self) -> Result<(), PolicyError> {
-        self.base.validate()?;
+        match self.task {
+            RobustnessTask::Cargo => self.base.validate()?,
+            RobustnessTask::Rendezvous => self.rendezvous.validate()?,
+        }
         if self.policies.is_empty() {
             return Err(PolicyError("at least one policy is needed".into()));
         }
@@ -137,16 +164,40 @@ impl RobustnessParams {
                 self.cell_setup(sweep, level)?;
             }
         }
-        let some_noise = NoiseModel::uniform(STATE_DIM, 1.0, 0.0);
-        let noisy = self.with_noise_policy(&self.base.policy(PolicyKind::ConvexSum), &some_noise);
+        let some_noise = NoiseModel::uniform(self.state_dim(), 1.0, 0.0);
+        let noisy = self.with_noise_policy(&self.policy(PolicyKind::ConvexSum), &some_noise);
         for &kind in &self.policies {
             let policy = Policy {
                 kind,
                 ..noisy.clone()
             };
-            policy.params.validate(kind, 3)?;
+            policy.params.validate(kind, self.input_dim())?;
         }
         Ok(())
+    }
+
+    /// The swept task's state dimension `d_x`.
+    pub fn state_dim(&self) -> usize {
+        match self.task {
+            RobustnessTask::Cargo => crate::system::cargo::STATE_DIM,
+            RobustnessTask::Rendezvous => self.rendezvous.task.model.state_dim(),
+        }
+    }
+
+    /// The swept task's input dimension `d_u`.
+    pub fn input_dim(&self) -> usize {
+        match self.task {
+            RobustnessTask::Cargo => crate::system::cargo::INPUT_DIM,
+            RobustnessTask::Rendezvous => self.rendezvous.input_dim(),
+        }
+    }
+
+    /// A policy of `kind` with the swept task's settings.
+    fn policy(&self, kind: PolicyKind) -> Policy {
+        match self.task {
+            RobustnessTask::Cargo => self.base.policy(kind),
+            RobustnessTask::Rendezvous => self.rendezvous.policy(kind),
+        }
     }
 
     /// The noise, plant disturbance of one cell, validated.
@@ -158,7 +209,7 @@ impl RobustnessParams {
         let mut disturbance = self.disturbance.clone();
         let noise = match sweep {
             Sweep::Noise => NoiseModel::uniform(
-                STATE_DIM,
+                self.state_dim(),
                 level,
                 if level > 0.0 {
                     self.observation_std
@@ -176,7 +227,7 @@ impl RobustnessParams {
                 NoiseModel::none()
             }
         };
-        noise.validate(STATE_DIM)?;
+        noise.validate(self.state_dim())?;
         disturbance.validate()?;
         Ok((noise, disturbance))
     }
@@ -244,17 +295,111 @@ pub struct CellRecord {
     pub metrics: Option<CargoMetrics>,
 }
 
-/// A unit in progress: learning, then its rollouts one after the other.
-pub struct UnitRun {
+/// What a task brings to the experiment: its settings, its plant under a
+/// vehicle disturbance, its start and its metrics (for the rendezvous,
+/// [`CargoMetrics`]' `final_p_m` is the largest distance between two
+/// agents at the end and the swings are the largest of any load).
+pub trait SweptTask: Task + Sized + 'static {
+    /// The task, learning and planning settings from `params`.
+    fn setup(params: &RobustnessParams) -> Result<(Self, LearnParams, RolloutParams), PolicyError>;
+    /// The plant flying `disturbance` (on every vehicle).
+    fn plant(
+        params: &RobustnessParams,
+        disturbance: &CargoDisturbance,
+    ) -> Result<Box<dyn Plant>, PolicyError>;
+    /// The start of the trial of `seed`.
+    fn start(&self, params: &RobustnessParams, seed: u64) -> Vec<f64>;
+    /// The cell's metrics.
+    fn metrics(&self, trajectory: &Trajectory) -> CargoMetrics;
+}
+
+impl SweptTask for CargoTask {
+    fn setup(params: &RobustnessParams) -> Result<(Self, LearnParams, RolloutParams), PolicyError> {
+        let b = &params.base;
+        Ok((b.task()?, b.learn.clone(), b.rollout.clone()))
+    }
+
+    fn plant(
+        params: &RobustnessParams,
+        disturbance: &CargoDisturbance,
+    ) -> Result<Box<dyn Plant>, PolicyError> {
+        Ok(Box::new(CargoPlant::new(
+            &params.base.task.model,
+            disturbance,
+        )?))
+    }
+
+    fn start(&self, params: &RobustnessParams, seed: u64) -> Vec<f64> {
+        params.base.start_state(seed)
+    }
+
+    fn metrics(&self, trajectory: &Trajectory) -> CargoMetrics {
+        CargoMetrics::of(trajectory)
+    }
+}
+
+impl SweptTask for RendezvousTask {
+    fn setup(params: &RobustnessParams) -> Result<(Self, LearnParams, RolloutParams), PolicyError> {
+        let r = &params.rendezvous;
+        Ok((r.task()?, r.learn.clone(), r.rollout.clone()))
+    }
+
+    fn plant(
+        params: &RobustnessParams,
+        disturbance: &CargoDisturbance,
+    ) -> Result<Box<dyn Plant>, PolicyError> {
+        let disturbance = RendezvousDisturbance {
+            vehicle: disturbance.clone(),
+            ..RendezvousDisturbance::default()
+        };
+        Ok(Box::new(RendezvousPlant::new(
+            &params.rendezvous.task.model,
+            &disturbance,
+        )?))
+    }
+
+    fn start(&self, _params: &RobustnessParams, _seed: u64) -> Vec<f64> {
+        self.start_state()
+    }
+
+    fn metrics(&self, trajectory: &Trajectory) -> CargoMetrics {
+        let m = RendezvousMetrics::of(self, trajectory);
+        CargoMetrics {
+            completed: m.completed,
+            t_s: m.t_s,
+            final_p_m: m.final_distance_m,
+            final_eta_rad: trajectory
+                .rows
+                .last()
+                .map_or(0.0, |r| self.max_swing_rad(&r.x)),
+            max_eta_rad: m.max_eta_rad,
+            diverged: m.diverged,
+            steps: m.steps,
+        }
+    }
+}
+
+/// A unit in progress on task `T`: learning, then its rollouts one after
+/// the other.
+pub struct TaskRun<T: SweptTask> {
     unit: Unit,
     params: RobustnessParams,
-    task: CargoTask,
-    learner: Option<Learner<CargoTask>>,
+    task: T,
+    rollout_params: RolloutParams,
+    learner: Option<Learner<T>>,
     outcome: Option<LearnOutcome>,
     /// The cells still to plan, and the one being planned.
     cells: Vec<(Sweep, usize)>,
-    rollout: Option<(Sweep, usize, Rollout<CargoTask>)>,
+    rollout: Option<(Sweep, usize, Rollout<T>)>,
     records: Vec<CellRecord>,
+}
+
+/// A unit in progress, on the swept task.
+pub enum UnitRun {
+    /// On the cargo task.
+    Cargo(Box<TaskRun<CargoTask>>),
+    /// On the rendezvous task.
+    Rendezvous(Box<TaskRun<RendezvousTask>>),
 }
 
 /// Learning decisions per [`UnitRun::step`] (a part of an iteration, so
@@ -269,7 +414,64 @@ fn cell_seed(seed: u64, sweep: Sweep, level: usize) -> u64 {
 impl UnitRun {
     /// Starts `unit` of `params` (which must have passed validation).
     pub fn new(params: &RobustnessParams, unit: Unit) -> Result<Self, PolicyError> {
-        let task = params.base.task()?;
+        Ok(match params.task {
+            RobustnessTask::Cargo => Self::Cargo(Box::new(TaskRun::new(params, unit)?)),
+            RobustnessTask::Rendezvous => Self::Rendezvous(Box::new(TaskRun::new(params, unit)?)),
+        })
+    }
+
+    /// The unit.
+    pub fn unit(&self) -> Unit {
+        match self {
+            Self::Cargo(r) => r.unit,
+            Self::Rendezvous(r) => r.unit,
+        }
+    }
+
+    /// Whether every cell is planned.
+    pub fn is_finished(&self) -> bool {
+        match self {
+            Self::Cargo(r) => r.is_finished(),
+            Self::Rendezvous(r) => r.is_finished(),
+        }
+    }
+
+    /// Up to [`DECISIONS_PER_STEP`] decisions of learning, or one planning
+    /// step; `Ok(false)` once finished.
+    pub fn step(&mut self) -> Result<bool, PolicyError> {
+        match self {
+            Self::Cargo(r) => r.step(),
+            Self::Rendezvous(r) => r.step(),
+        }
+    }
+
+    /// The learning outcome, once learned.
+    pub fn outcome(&self) -> Option<&LearnOutcome> {
+        match self {
+            Self::Cargo(r) => r.outcome.as_ref(),
+            Self::Rendezvous(r) => r.outcome.as_ref(),
+        }
+    }
+
+    /// Runs to the end and returns the unit's records.
+    pub fn run(mut self) -> Result<UnitRecord, PolicyError> {
+        while self.step()? {}
+        Ok(self.finish())
+    }
+
+    /// The records so far (all of them once finished).
+    pub fn finish(self) -> UnitRecord {
+        match self {
+            Self::Cargo(r) => (*r).finish(),
+            Self::Rendezvous(r) => (*r).finish(),
+        }
+    }
+}
+
+impl<T: SweptTask> TaskRun<T> {
+    /// Starts `unit` of `params` (which must have passed validation).
+    fn new(params: &RobustnessParams, unit: Unit) -> Result<Self, PolicyError> {
+        let (task, learn, rollout_params) = T::setup(params)?;
         let level = params
             .noise_levels
             .get(unit.learn_level)
@@ -277,13 +479,13 @@ impl UnitRun {
             .unwrap_or(0.0);
         let noisy = params.learn_under_noise && level > 0.0;
         let noise = if noisy {
-            NoiseModel::uniform(STATE_DIM, level, 0.0)
+            NoiseModel::uniform(params.state_dim(), level, 0.0)
         } else {
             NoiseModel::none()
         };
-        let policy = params.with_noise_policy(&params.base.policy(unit.policy), &noise);
-        let learner = Learner::new(task.clone(), policy, params.base.learn.clone(), unit.seed)?
-            .with_noise(noise, unit.seed)?;
+        let policy = params.with_noise_policy(&params.policy(unit.policy), &noise);
+        let learner =
+            Learner::new(task.clone(), policy, learn, unit.seed)?.with_noise(noise, unit.seed)?;
         let mut cells = Vec::new();
         if params.learn_under_noise {
             if unit.learn_level < params.noise_levels.len() {
@@ -301,6 +503,7 @@ impl UnitRun {
             unit,
             params: params.clone(),
             task,
+            rollout_params,
             learner: Some(learner),
             outcome: None,
             cells,
@@ -309,19 +512,11 @@ impl UnitRun {
         })
     }
 
-    /// The unit.
-    pub fn unit(&self) -> Unit {
-        self.unit
-    }
-
-    /// Whether every cell is planned.
-    pub fn is_finished(&self) -> bool {
+    fn is_finished(&self) -> bool {
         self.learner.is_none() && self.rollout.is_none() && self.cells.is_empty()
     }
 
-    /// Up to [`DECISIONS_PER_STEP`] decisions of learning, or one planning
-    /// step; `Ok(false)` once finished.
-    pub fn step(&mut self) -> Result<bool, PolicyError> {
+    fn step(&mut self) -> Result<bool, PolicyError> {
         if let Some(learner) = &mut self.learner {
             learner.advance(DECISIONS_PER_STEP);
             if learner.is_finished() {
@@ -341,7 +536,7 @@ impl UnitRun {
                 policy: self.unit.policy,
                 // A non-viable theta is planned only on request (plan_non_viable).
                 viable: self.outcome.as_ref().is_some_and(|o| o.viable),
-                metrics: Some(CargoMetrics::of(rollout.trajectory())),
+                metrics: Some(self.task.metrics(rollout.trajectory())),
             });
             return Ok(true);
         }
@@ -369,21 +564,18 @@ impl UnitRun {
         let (noise, disturbance) = self.params.cell_setup(sweep, value)?;
         let policy = self
             .params
-            .with_noise_policy(&self.params.base.policy(self.unit.policy), &noise);
-        let plant: Option<Box<dyn Plant>> = if disturbance.is_none() {
+            .with_noise_policy(&self.params.policy(self.unit.policy), &noise);
+        let plant = if disturbance.is_none() {
             None
         } else {
-            Some(Box::new(CargoPlant::new(
-                &self.params.base.task.model,
-                &disturbance,
-            )?))
+            Some(T::plant(&self.params, &disturbance)?)
         };
         let rollout = Rollout::new(
             self.task.clone(),
             policy,
             outcome.theta.clone(),
-            self.params.base.start_state(self.unit.seed),
-            self.params.base.rollout.clone(),
+            self.task.start(&self.params, self.unit.seed),
+            self.rollout_params.clone(),
             self.unit.seed,
         )?
         .with_disturbances(noise, plant, cell_seed(self.unit.seed, sweep, level))?;
@@ -391,19 +583,7 @@ impl UnitRun {
         Ok(true)
     }
 
-    /// The learning outcome, once learned.
-    pub fn outcome(&self) -> Option<&LearnOutcome> {
-        self.outcome.as_ref()
-    }
-
-    /// Runs to the end and returns the unit's records.
-    pub fn run(mut self) -> Result<UnitRecord, PolicyError> {
-        while self.step()? {}
-        Ok(self.finish())
-    }
-
-    /// The records so far (all of them once finished).
-    pub fn finish(self) -> UnitRecord {
+    fn finish(self) -> UnitRecord {
         UnitRecord {
             unit: self.unit,
             viable: self.outcome.as_ref().is_some_and(|o| o.viable),

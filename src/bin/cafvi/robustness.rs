@@ -1,14 +1,16 @@
-//! `cafvi robustness` (beyond the paper): the cargo controller under
-//! process and observation noise, gusts, actuator lag and a plant cable
-//! length other than the one learned with. The experiment is
+//! `cafvi robustness` (beyond the paper): the cargo (or, with `--task
+//! rendezvous`, the rendezvous) controller under process and observation
+//! noise, gusts, actuator lag and a plant cable length other than the one
+//! learned with. The experiment is
 //! `cafvi_lab::experiment::robustness`; threads, progress and printing
 //! live here.
 
-use crate::cargo_cmds::{parse_policies, CargoArgs};
+use crate::cargo_cmds::{parse_policies, CargoArgs, TaskName};
+use crate::rendezvous_cmds::{self, RendezvousArgs};
 use crate::{print_json, progress, CliError};
 use cafvi_lab::experiment::cargo::Stat;
 use cafvi_lab::experiment::robustness::{
-    RobustnessParams, RobustnessReport, Sweep, UnitRecord, UnitRun,
+    RobustnessParams, RobustnessReport, RobustnessTask, Sweep, UnitRecord, UnitRun,
 };
 use cafvi_lab::policy::PolicyError;
 use clap::Args;
@@ -22,6 +24,9 @@ use std::time::Instant;
 /// noise level, for the noise sweep) and plans from its own start.
 #[derive(Args, Debug)]
 pub struct RobustnessArgs {
+    /// The task: cargo, or rendezvous (every trial from SPEC's starts, its own learning and noise seeds; gusts, lag and cable act on every vehicle).
+    #[arg(long, value_enum, default_value = "cargo")]
+    task: TaskName,
     /// Trials per policy and level (trial i learns with seed S + i and starts from its own point).
     #[arg(long, default_value_t = 10)]
     trials: usize,
@@ -79,12 +84,13 @@ pub struct RobustnessArgs {
     json: bool,
     #[command(flatten)]
     cargo: CargoArgs,
+    #[command(flatten)]
+    rendezvous: RendezvousArgs,
 }
 
 impl RobustnessArgs {
     fn params(&self) -> Result<RobustnessParams, CliError> {
         let mut p = RobustnessParams {
-            base: self.cargo.resolve()?,
             policies: parse_policies(&self.policies)?,
             trials: self.trials,
             seed: self.seed,
@@ -96,6 +102,16 @@ impl RobustnessArgs {
             learn_under_noise: !self.no_noise_learning,
             ..RobustnessParams::default()
         };
+        match self.task {
+            TaskName::Cargo => {
+                self.rendezvous.refuse_for_cargo()?;
+                p.base = self.cargo.resolve()?;
+            }
+            TaskName::Rendezvous => {
+                p.task = RobustnessTask::Rendezvous;
+                p.rendezvous = rendezvous_cmds::resolve(&self.cargo, &self.rendezvous)?;
+            }
+        }
         p.disturbance.actuator_lag_s = self.lag_s;
         p.disturbance.input_bound_m_s2 = self.plant_input_bound;
         p.validate()?;
@@ -139,7 +155,7 @@ pub fn robustness(args: RobustnessArgs) -> Result<(), CliError> {
             })
             .collect();
         print_json(&json!({
-            "trials": params.trials, "seed": params.seed, "axis_samples_noisy": params.axis_samples_noisy,
+            "task": params.task, "trials": params.trials, "seed": params.seed, "axis_samples_noisy": params.axis_samples_noisy,
             "observation_std": params.observation_std, "learn_under_noise": params.learn_under_noise,
             "disturbance": params.disturbance, "cells": cells, "wall_time_s": wall_s,
         }))?;
@@ -151,7 +167,11 @@ pub fn robustness(args: RobustnessArgs) -> Result<(), CliError> {
         .iter()
         .min_by(|a, b| a.success_percent.total_cmp(&b.success_percent));
     eprintln!(
-        "robustness: {} trials x {} policies x {} cells in {:.1} s wall on {} threads; lowest success {}",
+        "robustness: {}, {} trials x {} policies x {} cells in {:.1} s wall on {} threads; lowest success {}",
+        match params.task {
+            RobustnessTask::Cargo => "cargo",
+            RobustnessTask::Rendezvous => "rendezvous",
+        },
         params.trials,
         params.policies.len(),
         report.cells.len() / params.policies.len(),
