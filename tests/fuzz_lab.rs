@@ -179,13 +179,19 @@ fn bad_rendezvous_disturbances_in_a_link_are_refused_with_a_note() {
         ("disturbance.process_noise=5", "process noise must be in"),
         ("disturbance.robot_accel_scale=1e300", "true accel"),
         ("disturbance.axis_samples=2", "axis samples k"),
-        ("disturbance.gust_m_s2=-1", "gust sd must be in"),
+        ("disturbance.gust_m_s2=-1", "gust sd (m/s^2) must be in"),
         ("disturbance.gust_m_s2=NaN", "disturbance.gust_m_s2"),
-        ("disturbance.gust_m_s2=1e300", "gust sd must be in"),
-        ("disturbance.lag_s=0", "actuator lag must be in"),
-        ("disturbance.lag_s=1e9", "actuator lag must be in"),
-        ("disturbance.cable_length_m=0", "cable length must be in"),
-        ("disturbance.cable_length_m=-0.5", "cable length must be in"),
+        ("disturbance.gust_m_s2=1e300", "gust sd (m/s^2) must be in"),
+        ("disturbance.lag_s=0", "actuator lag (s) must be in"),
+        ("disturbance.lag_s=1e9", "actuator lag (s) must be in"),
+        (
+            "disturbance.cable_length_m=0",
+            "cable length (m) must be in",
+        ),
+        (
+            "disturbance.cable_length_m=-0.5",
+            "cable length (m) must be in",
+        ),
         ("disturbance.lag_on=maybe", "disturbance.lag_on"),
     ] {
         let app = LabApp::from_start(

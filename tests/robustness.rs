@@ -179,15 +179,13 @@ fn cli_refuses_bad_robustness_flags_with_status_two_and_one_line() {
     }
 }
 
-#[test]
-fn cli_prints_json_cells() {
+/// `cafvi robustness` on one small trial of Convex Sum with `flags` and
+/// `--json`: it must succeed; its stderr and its JSON.
+fn small_cli_run(flags: &[&str]) -> (String, serde_json::Value) {
     let out = Command::new(env!("CARGO_BIN_EXE_cafvi"))
+        .args(["robustness", "--trials=1", "--policies=convex-sum"])
+        .args(flags)
         .args([
-            "robustness",
-            "--trials=1",
-            "--policies=convex-sum",
-            "--noise-levels=0,0.001",
-            "--gusts=0.1",
             "--cable-lengths=0.8",
             "--lag-s=0.05",
             "--n-s=100",
@@ -197,10 +195,16 @@ fn cli_prints_json_cells() {
         ])
         .output()
         .unwrap();
-    let stderr = String::from_utf8_lossy(&out.stderr);
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
     assert_eq!(out.status.code(), Some(0), "{stderr}");
+    let json = serde_json::from_slice(&out.stdout).unwrap();
+    (stderr, json)
+}
+
+#[test]
+fn cli_prints_json_cells() {
+    let (stderr, v) = small_cli_run(&["--noise-levels=0,0.001", "--gusts=0.1"]);
     assert!(stderr.starts_with("robustness: "), "{stderr}");
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let cells = v["cells"].as_array().unwrap();
     assert_eq!(cells.len(), 4);
     for key in [
@@ -219,27 +223,8 @@ fn cli_prints_json_cells() {
 
 #[test]
 fn cli_runs_the_rendezvous_task() {
-    let out = Command::new(env!("CARGO_BIN_EXE_cafvi"))
-        .args([
-            "robustness",
-            "--task=rendezvous",
-            "--trials=1",
-            "--policies=convex-sum",
-            "--noise-levels=0",
-            "--gusts=0.2",
-            "--cable-lengths=0.8",
-            "--lag-s=0.05",
-            "--n-s=100",
-            "--max-iterations=20",
-            "--max-duration=20",
-            "--json",
-        ])
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    let (stderr, v) = small_cli_run(&["--task=rendezvous", "--noise-levels=0", "--gusts=0.2"]);
     assert!(stderr.starts_with("robustness: rendezvous, "), "{stderr}");
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["task"], "rendezvous");
     assert_eq!(v["cells"].as_array().unwrap().len(), 3);
 }

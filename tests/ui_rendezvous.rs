@@ -161,34 +161,7 @@ fn learns_plans_plays_relearns_and_refuses_zero_vehicles() {
     }
     // Beyond the paper: process noise set while playing replans every plan
     // from the playback time (what was flown is kept, playback goes on).
-    let before = playback_time(&harness);
-    harness
-        .get_by_role_and_label(Role::Slider, "process noise sd")
-        .click();
-    harness.step();
-    assert!(
-        has_label_starting(&harness, "Convex Sum: planning"),
-        "{:?}",
-        labels(&harness)
-    );
-    let start = Instant::now();
-    while has_label_starting(&harness, "Convex Sum: planning") {
-        assert!(
-            start.elapsed() < Duration::from_secs(120),
-            "still replanning"
-        );
-        harness.step();
-    }
-    assert!(
-        has_label_starting(&harness, "Convex Sum: met after")
-            || has_label_starting(&harness, "Convex Sum: did not meet"),
-        "{:?}",
-        labels(&harness)
-    );
-    assert!(
-        playback_time(&harness) >= before,
-        "the replan rewound playback"
-    );
+    click_slider_replans(&mut harness, "process noise sd");
     // Gusts, a lag and a longer cable (beyond the paper), Convex Sum alone:
     // the noiseless plan, then from mid-flight each disturbance replans.
     harness.get_by_label("Also plan HOOT and Discrete").click();

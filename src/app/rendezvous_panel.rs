@@ -61,6 +61,15 @@ const GUST_RANGE_M_S2: std::ops::RangeInclusive<f64> = 0.0..=2.0;
 const LAG_RANGE_S: std::ops::RangeInclusive<f64> = 0.01..=0.5;
 const CABLE_RANGE_M: std::ops::RangeInclusive<f64> = 0.2..=2.0;
 
+/// `Some(why)` when `value` lies outside `range`.
+fn outside<T: PartialOrd + std::fmt::Debug + std::fmt::Display>(
+    what: &str,
+    range: std::ops::RangeInclusive<T>,
+    value: T,
+) -> Option<String> {
+    (!range.contains(&value)).then(|| format!("{what} must be in {range:?}, got {value}"))
+}
+
 /// Beyond the paper: what the plans fly through that learning did not see.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default)]
@@ -98,43 +107,24 @@ impl Default for Disturbance {
 impl Disturbance {
     /// Why not, for values a URL or a stored file gave beyond the sliders.
     fn problem(&self) -> Option<String> {
-        if !PROCESS_NOISE_RANGE.contains(&self.process_noise) {
-            return Some(format!(
-                "process noise must be in {PROCESS_NOISE_RANGE:?}, got {}",
-                self.process_noise
-            ));
-        }
-        if !ACCEL_SCALE_RANGE.contains(&self.robot_accel_scale) {
-            return Some(format!(
-                "the robots' true accel must be {ACCEL_SCALE_RANGE:?} times the learned, got {}",
-                self.robot_accel_scale
-            ));
-        }
-        if !AXIS_SAMPLES_RANGE.contains(&self.axis_samples) {
-            return Some(format!(
-                "axis samples k must be in {AXIS_SAMPLES_RANGE:?}, got {}",
-                self.axis_samples
-            ));
-        }
-        if !GUST_RANGE_M_S2.contains(&self.gust_m_s2) {
-            return Some(format!(
-                "the gust sd must be in {GUST_RANGE_M_S2:?} m/s^2, got {}",
-                self.gust_m_s2
-            ));
-        }
-        if !LAG_RANGE_S.contains(&self.lag_s) {
-            return Some(format!(
-                "the actuator lag must be in {LAG_RANGE_S:?} s, got {}",
-                self.lag_s
-            ));
-        }
-        if !CABLE_RANGE_M.contains(&self.cable_length_m) {
-            return Some(format!(
-                "the plant's cable length must be in {CABLE_RANGE_M:?} m, got {}",
-                self.cable_length_m
-            ));
-        }
-        None
+        outside("process noise", PROCESS_NOISE_RANGE, self.process_noise)
+            .or_else(|| {
+                outside(
+                    "the robots' true accel (x learned)",
+                    ACCEL_SCALE_RANGE,
+                    self.robot_accel_scale,
+                )
+            })
+            .or_else(|| outside("axis samples k", AXIS_SAMPLES_RANGE, self.axis_samples))
+            .or_else(|| outside("the gust sd (m/s^2)", GUST_RANGE_M_S2, self.gust_m_s2))
+            .or_else(|| outside("the actuator lag (s)", LAG_RANGE_S, self.lag_s))
+            .or_else(|| {
+                outside(
+                    "the plant's cable length (m)",
+                    CABLE_RANGE_M,
+                    self.cable_length_m,
+                )
+            })
     }
 
     /// The plant's disturbance against the model of constants `model`.
