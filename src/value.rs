@@ -189,12 +189,16 @@ impl QuadraticBasis {
             .iter()
             .map(|&(k, i)| theta[i] * x[k] * x[k])
             .sum();
-        diagonal
-            + self
-                .general
-                .iter()
-                .map(|&i| theta[i] * self.features[i].eval(x))
-                .sum::<f64>()
+        diagonal + self.general_value(theta, x)
+    }
+
+    /// The part of eq. (7) from the features that are not blocks.
+    #[inline]
+    fn general_value(&self, theta: &[f64], x: &[f64]) -> f64 {
+        self.general
+            .iter()
+            .map(|&i| theta[i] * self.features[i].eval(x))
+            .sum()
     }
 
     /// `V = theta^T F` with `theta` fixed, for the many samples of one
@@ -261,13 +265,7 @@ impl BoundValue<'_> {
             .zip(&x[..n])
             .map(|(w, v)| w * v * v)
             .sum();
-        diagonal
-            + self
-                .basis
-                .general
-                .iter()
-                .map(|&i| self.theta[i] * self.basis.features[i].eval(x))
-                .sum::<f64>()
+        diagonal + self.basis.general_value(self.theta, x)
     }
 }
 

@@ -165,6 +165,8 @@ fn cli_refuses_bad_robustness_flags_with_status_two_and_one_line() {
         &["--task", "rendezvous", "--plan-non-viable"],
         &["--task", "mars"],
         &["--vehicles", "2"],
+        &["--seed", "18446744073709551615", "--trials", "2"],
+        &["--task", "rendezvous", "--cable-lengths", "1e308"],
     ];
     for args in cases {
         let out = Command::new(env!("CARGO_BIN_EXE_cafvi"))
@@ -176,6 +178,7 @@ fn cli_refuses_bad_robustness_flags_with_status_two_and_one_line() {
         assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
         assert_eq!(stderr.trim().lines().count(), 1, "{args:?}: {stderr}");
         assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+        assert!(stderr.len() < 200, "{args:?}: a short message: {stderr}");
     }
 }
 

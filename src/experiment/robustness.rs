@@ -149,6 +149,14 @@ impl RobustnessParams {
                 self.trials
             )));
         }
+        if self.seed.checked_add(self.trials as u64).is_none() {
+            return Err(PolicyError(format!(
+                "seed {} + trials {} passes the largest seed, {}",
+                self.seed,
+                self.trials,
+                u64::MAX
+            )));
+        }
         for (sweep, levels) in [
             (Sweep::Noise, &self.noise_levels),
             (Sweep::Gust, &self.gusts_m_s2),

@@ -39,6 +39,17 @@ impl fmt::Display for PolicyError {
 
 impl std::error::Error for PolicyError {}
 
+/// A refused number as a message shows it: plain for ordinary magnitudes,
+/// in exponent form when very large or very small (`1e308`, not 309 digits).
+pub fn shown(value: f64) -> String {
+    let magnitude = value.abs();
+    if value.is_finite() && magnitude != 0.0 && !(1e-4..1e6).contains(&magnitude) {
+        format!("{value:e}")
+    } else {
+        format!("{value}")
+    }
+}
+
 /// The largest input dimension any policy accepts.
 pub const MAX_INPUT_DIM: usize = 4096;
 
@@ -513,5 +524,20 @@ impl Policy {
             samples,
             axes_without_maximum,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::shown;
+
+    #[test]
+    fn refused_numbers_are_shown_short() {
+        assert_eq!(shown(1e308), "1e308");
+        assert_eq!(shown(-2.5e-9), "-2.5e-9");
+        assert_eq!(shown(0.62), "0.62");
+        assert_eq!(shown(0.0), "0");
+        assert_eq!(shown(f64::NAN), "NaN");
+        assert_eq!(shown(f64::INFINITY), "inf");
     }
 }

@@ -84,7 +84,8 @@ impl Default for CargoParams {
 pub(crate) fn check_positive(name: &str, value: f64, max: f64) -> Result<(), PolicyError> {
     if !value.is_finite() || value <= 0.0 || value > max {
         return Err(PolicyError(format!(
-            "{name} must be in (0, {max}], got {value}"
+            "{name} must be in (0, {max}], got {}",
+            crate::policy::shown(value)
         )));
     }
     Ok(())

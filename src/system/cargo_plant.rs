@@ -17,7 +17,7 @@ use super::cargo::{CargoParams, CargoSystem, INPUT_DIM, STATE_DIM, VELOCITY};
 use super::noise::standard_normal;
 use super::plant::Plant;
 use super::ControlAffine;
-use crate::policy::PolicyError;
+use crate::policy::{shown, PolicyError};
 use rand::rngs::StdRng;
 use serde::{Deserialize, Serialize};
 
@@ -74,8 +74,10 @@ impl CargoDisturbance {
         if let Some(lag) = self.actuator_lag_s {
             if !lag.is_finite() || !(LAG_RANGE_S.0..=LAG_RANGE_S.1).contains(&lag) {
                 return Err(PolicyError(format!(
-                    "actuator lag must be in [{}, {}] s, got {lag}",
-                    LAG_RANGE_S.0, LAG_RANGE_S.1
+                    "actuator lag must be in [{}, {}] s, got {}",
+                    LAG_RANGE_S.0,
+                    LAG_RANGE_S.1,
+                    shown(lag)
                 )));
             }
         }
@@ -85,7 +87,8 @@ impl CargoDisturbance {
         ] {
             if !g.is_finite() || !(0.0..=MAX_GUST_M_S2).contains(&g) {
                 return Err(PolicyError(format!(
-                    "{name} must be in [0, {MAX_GUST_M_S2}] m/s^2, got {g}"
+                    "{name} must be in [0, {MAX_GUST_M_S2}] m/s^2, got {}",
+                    shown(g)
                 )));
             }
         }
