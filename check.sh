@@ -23,12 +23,18 @@ step() {
     echo "<== $name: ${took}s"
 }
 
+# The build's size, beside what is left on its disk: CI once ran out.
+disk_report() {
+    echo "target: $(du -sh target 2>/dev/null | cut -f1), $(df -h --output=avail . | tail -1 | tr -d ' ') left on its disk"
+}
+
 # A failed step ends the run through `set -e`; say which one.
 on_exit() {
     local status=$?
     if [ "$status" -ne 0 ]; then
         echo
         echo "check.sh: FAILED (exit $status) after $((SECONDS - START_ALL))s"
+        disk_report
     fi
 }
 trap on_exit EXIT
@@ -56,3 +62,4 @@ step "browser test (headless Chromium)" node tests/browser/run.mjs dist
 echo
 echo "check.sh: all steps passed in $((SECONDS - START_ALL))s"
 printf '%s\n' "${STEPS[@]}"
+disk_report
