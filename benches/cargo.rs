@@ -9,7 +9,7 @@ use cafvi_lab::experiment::cargo::{self, CargoExperimentParams};
 use cafvi_lab::experiment::timing;
 use cafvi_lab::policy::PolicyKind;
 use cafvi_lab::system::ControlAffine;
-use cafvi_lab::task::{decide, Task};
+use cafvi_lab::task::{Decider, Task};
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use rand::rngs::StdRng;
 use rand::SeedableRng;
@@ -27,8 +27,11 @@ fn decision(c: &mut Criterion) {
     for kind in PolicyKind::PAPER {
         let policy = p.policy(kind);
         let mut rng = StdRng::seed_from_u64(0);
+        // As the learner and the planner decide: theta fixed, a new state.
+        let mut decider = Decider::new(&task, &policy, &THETA);
+        let mut u = [0.0; 3];
         group.bench_function(kind.key(), |b| {
-            b.iter(|| decide(&task, &policy, &THETA, black_box(&x), &mut rng))
+            b.iter(|| decider.decide_at(black_box(&x), &mut rng, &mut u))
         });
     }
     group.finish();

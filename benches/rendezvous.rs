@@ -8,7 +8,7 @@
 
 use cafvi_lab::experiment::rendezvous::RendezvousExperimentParams;
 use cafvi_lab::policy::PolicyKind;
-use cafvi_lab::task::decide;
+use cafvi_lab::task::Decider;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use rand::rngs::StdRng;
 use rand::SeedableRng;
@@ -37,8 +37,11 @@ fn decision(c: &mut Criterion) {
             }
             let policy = p.policy(kind);
             let mut rng = StdRng::seed_from_u64(0);
+            // As the learner and the planner decide: theta fixed, a new state.
+            let mut decider = Decider::new(&task, &policy, &theta);
+            let mut u = vec![0.0; d_u];
             group.bench_with_input(BenchmarkId::new(kind.key(), d_u), &x, |b, x| {
-                b.iter(|| decide(&task, &policy, &theta, black_box(x), &mut rng))
+                b.iter(|| decider.decide_at(black_box(x), &mut rng, &mut u))
             });
         }
     }

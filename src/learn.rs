@@ -20,7 +20,7 @@
 use crate::policy::{Policy, PolicyError};
 use crate::system::noise::NoiseModel;
 use crate::system::ControlAffine;
-use crate::task::{decide_stochastic, validate_task, Task};
+use crate::task::{validate_task, Decider, Task};
 use crate::value::is_viable;
 use nalgebra::{DMatrix, DVector};
 use rand::rngs::StdRng;
@@ -372,28 +372,21 @@ impl<T: Task> Learner<T> {
             }
         };
         let system = self.task.system();
-        let basis = self.task.basis();
         let gamma = self.params.gamma;
         let n_s = self.states.prepared.len();
         let end = partial.done.saturating_add(max_decisions.max(1)).min(n_s);
         let mut x_next = vec![0.0; system.state_dim()];
-        let value = basis.bind(&self.theta);
+        let mut decider = Decider::new(&self.task, &self.policy, &self.theta);
+        let mut u = vec![0.0; system.input_bounds().dim()];
         for s in partial.done..end {
             let prepared = &self.states.prepared[s];
             let process =
                 (!self.noise.process_is_zero()).then_some((&self.noise, &mut self.noise_rng));
-            let decision = decide_stochastic(
-                &self.task,
-                &self.policy,
-                &self.theta,
-                prepared,
-                process,
-                &mut self.rng,
-            );
-            system.step_prepared(prepared, &decision.u, &mut x_next);
+            let decision = decider.decide_into(prepared, process, &mut self.rng, &mut u);
+            system.step_prepared(prepared, &u, &mut x_next);
             self.noise.perturb_process(&mut self.noise_rng, &mut x_next);
             self.samples += decision.samples + 1;
-            partial.targets[s] = self.states.rewards[s] + gamma * value.value(&x_next);
+            partial.targets[s] = self.states.rewards[s] + gamma * decider.value().value(&x_next);
         }
         partial.done = end;
         if end < n_s {

@@ -1,15 +1,14 @@
-//! The noisy inner loop stays allocation-free: a decision on the
+//! The inner loop is allocation-free: once a [`Decider`] is made, a decision
+//! allocates nothing, on the paper's deterministic eq. (12) and on the
 //! stochastic model (process noise on every sample of Q, the least-squares
-//! axis maximum over k = 7 samples) allocates exactly as often as the
-//! paper's deterministic eq. (12) decision (the returned input and the
-//! policy's own working vector), counted by a global allocator.
+//! axis maximum over k = 7 samples) alike, counted by a global allocator.
 
 use cafvi_lab::experiment::cargo::CargoExperimentParams;
 use cafvi_lab::policy::PolicyKind;
 use cafvi_lab::system::cargo::STATE_DIM;
 use cafvi_lab::system::noise::NoiseModel;
 use cafvi_lab::system::ControlAffine;
-use cafvi_lab::task::{decide_stochastic, Task};
+use cafvi_lab::task::{Decider, Task};
 use rand::rngs::StdRng;
 use rand::SeedableRng;
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -33,7 +32,7 @@ unsafe impl GlobalAlloc for Counting {
 static GLOBAL: Counting = Counting;
 
 #[test]
-fn a_noisy_regression_decision_allocates_as_the_deterministic_one() {
+fn a_decision_allocates_nothing_exact_or_noisy() {
     let p = CargoExperimentParams::default();
     let task = p.task().unwrap();
     let theta = [-23.3, -0.45, -47.3, -0.58];
@@ -51,14 +50,14 @@ fn a_noisy_regression_decision_allocates_as_the_deterministic_one() {
             if noisy {
                 policy.params.axis_samples = 7;
             }
+            let mut decider = Decider::new(&task, &policy, &theta);
+            let mut u = [0.0; 3];
             let before = ALLOCATIONS.load(Ordering::Relaxed);
-            let decision = decide_stochastic(
-                &task,
-                &policy,
-                &theta,
+            let decision = decider.decide_into(
                 &prepared,
                 noisy.then_some((&noise, &mut noise_rng)),
                 &mut rng,
+                &mut u,
             );
             let after = ALLOCATIONS.load(Ordering::Relaxed);
             (after - before, decision.samples)
@@ -66,7 +65,7 @@ fn a_noisy_regression_decision_allocates_as_the_deterministic_one() {
         let (plain, plain_samples) = count(false);
         let (noisy, noisy_samples) = count(true);
         assert!(noisy_samples > plain_samples, "{kind}: k = 7 samples more");
-        assert_eq!(noisy, plain, "{kind}: allocations per decision");
-        assert!(plain <= 2, "{kind}: {plain} allocations");
+        assert_eq!(plain, 0, "{kind}: allocations per exact decision");
+        assert_eq!(noisy, 0, "{kind}: allocations per noisy decision");
     }
 }

@@ -7,7 +7,7 @@
 //! - the shape itself: the eccentricity of the level-set ellipse and the
 //!   angle of its major axis, with the largest curvature fixed.
 
-use crate::policy::{InputBox, Policy, PolicyError, PolicyKind};
+use crate::policy::{DecisionPlan, InputBox, Policy, PolicyError, PolicyKind};
 use crate::quadratic::Quadratic2;
 use rand::rngs::StdRng;
 use rand::SeedableRng;
@@ -186,13 +186,16 @@ pub struct Fig3Cell {
 
 /// Evaluates the three policies on `q`; `None` when `q` is not elliptic.
 pub fn evaluate(q: &Quadratic2, bounds: &InputBox) -> Option<Fig3Cell> {
-    evaluate_with(q, bounds, &mut StdRng::seed_from_u64(0))
+    let policies = FIG3_POLICIES.map(Policy::new);
+    let plans = policies.each_ref().map(|p| p.plan(bounds));
+    evaluate_with(q, &plans, &mut StdRng::seed_from_u64(0))
 }
 
-/// [`evaluate`] with a caller's generator, which the deterministic axial
-/// policies never draw from (it spares a seeding per cell).
-fn evaluate_with(q: &Quadratic2, bounds: &InputBox, rng: &mut StdRng) -> Option<Fig3Cell> {
-    let optimum = q.box_maximum(bounds)?;
+/// [`evaluate`] with the policies already fixed to the box (the grid's
+/// cells share them) and a caller's generator, which the deterministic
+/// axial policies never draw from (it spares a seeding per cell).
+fn evaluate_with(q: &Quadratic2, plans: &[DecisionPlan; 3], rng: &mut StdRng) -> Option<Fig3Cell> {
+    let optimum = q.box_maximum(plans[0].bounds())?;
     let q0 = q.value(&[0.0, 0.0]);
     let best_gain = q.value(&optimum) - q0;
     let mut outcomes = [PolicyOutcome {
@@ -201,10 +204,9 @@ fn evaluate_with(q: &Quadratic2, bounds: &InputBox, rng: &mut StdRng) -> Option<
         du: 0.0,
         gain_ratio: None,
     }; 3];
-    for (outcome, kind) in outcomes.iter_mut().zip(FIG3_POLICIES) {
-        let decision = Policy::new(kind).decide(&mut |u| q.value(u), bounds, rng);
-        let u = [decision.u[0], decision.u[1]];
-        let dq = decision.q - q0;
+    for (outcome, plan) in outcomes.iter_mut().zip(plans) {
+        let mut u = [0.0; 2];
+        let dq = plan.decide_into(&mut |u| q.value(u), rng, &mut u).q - q0;
         let du = ((u[0] - optimum[0]).powi(2) + (u[1] - optimum[1]).powi(2)).sqrt();
         let gain_ratio = (best_gain > 1e-12 * q0.abs().max(1.0)).then(|| dq / best_gain);
         *outcome = PolicyOutcome {
@@ -272,21 +274,15 @@ impl Fig3 {
     }
 }
 
-/// The cells of one row (fixed `iy`) of the grid, left to right.
-fn row_cells<'a>(
-    params: &'a Fig3Params,
-    bounds: &'a InputBox,
-    iy: usize,
-) -> impl Iterator<Item = Option<Fig3Cell>> + 'a {
+/// Computes one row (fixed `iy`) of the grid, left to right.
+pub fn row(params: &Fig3Params, bounds: &InputBox, iy: usize) -> Vec<Option<Fig3Cell>> {
     let y = params.y.value(iy);
+    let policies = FIG3_POLICIES.map(Policy::new);
+    let plans = policies.each_ref().map(|p| p.plan(bounds));
     let mut rng = StdRng::seed_from_u64(0);
     (0..params.x.steps)
-        .map(move |ix| evaluate_with(&params.quadratic(params.x.value(ix), y), bounds, &mut rng))
-}
-
-/// Computes one row (fixed `iy`) of the grid.
-pub fn row(params: &Fig3Params, bounds: &InputBox, iy: usize) -> Vec<Option<Fig3Cell>> {
-    row_cells(params, bounds, iy).collect()
+        .map(|ix| evaluate_with(&params.quadratic(params.x.value(ix), y), &plans, &mut rng))
+        .collect()
 }
 
 /// Computes the grid, calling `progress(rows_done)` after each row.
@@ -294,7 +290,7 @@ pub fn compute(params: &Fig3Params, mut progress: impl FnMut(usize)) -> Result<F
     let bounds = params.validate()?;
     let mut cells = Vec::with_capacity(params.x.steps * params.y.steps);
     for iy in 0..params.y.steps {
-        cells.extend(row_cells(params, &bounds, iy));
+        cells.extend(row(params, &bounds, iy));
         progress(iy + 1);
     }
     Ok(Fig3 {

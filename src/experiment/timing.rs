@@ -15,7 +15,7 @@ use crate::experiment::fig3::{self, Fig3Params};
 use crate::experiment::fig4;
 use crate::policy::{PolicyError, PolicyKind};
 use crate::system::ControlAffine;
-use crate::task::{decide, Task};
+use crate::task::{Decider, Task};
 use rand::rngs::StdRng;
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
@@ -123,14 +123,11 @@ pub fn run_all(
     for kind in [PolicyKind::ConvexSum, PolicyKind::Discrete] {
         let policy = params.policy(kind);
         let mut rng = StdRng::seed_from_u64(0);
+        // As the learner and the planner decide: theta fixed, a new state.
+        let mut decider = Decider::new(&task, &policy, &CARGO_THETA);
+        let mut u = [0.0; 3];
         time(format!("cargo_decision/{}", kind.key()), &mut || {
-            black_box(decide(
-                &task,
-                &policy,
-                &CARGO_THETA,
-                black_box(&CARGO_STATE),
-                &mut rng,
-            ));
+            black_box(decider.decide_at(black_box(&CARGO_STATE), &mut rng, &mut u));
         });
     }
     // Both are valid (checked before timing), so the results are only kept.

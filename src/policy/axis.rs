@@ -46,36 +46,80 @@ const FLAT_TOLERANCE: f64 = 1e-12;
 /// assert!((m.choice() - 1.0).abs() < 1e-12);
 /// ```
 pub fn axis_maximum(t: [f64; 3], q: [f64; 3], lower: f64, upper: f64) -> AxisMaximum {
-    if !q.iter().all(|v| v.is_finite()) {
-        return AxisMaximum::NoMaximum;
+    AxisStencil::new(t).maximum(q, lower, upper)
+}
+
+/// Eq. (12) on three fixed sample points. Its numerator and denominator are
+/// linear in the samples `q_j`, with coefficients from the points alone, so
+/// an axis sampled at the same points decision after decision computes them
+/// once. [`AxisStencil::maximum`] is [`axis_maximum`], bit for bit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AxisStencil {
+    t: [f64; 3],
+    /// `t2^2 - t3^2, t3^2 - t1^2, t1^2 - t2^2`: eq. (12)'s numerator is their
+    /// dot product with `q`.
+    numerator: [f64; 3],
+    /// `t2 - t3, t3 - t1, t1 - t2`: its denominator is twice theirs.
+    denominator: [f64; 3],
+    /// `s = (t1 - t2)(t2 - t3)(t3 - t1)`, 0 when two points coincide.
+    spacing: f64,
+    /// The widest distance between two points.
+    span: f64,
+}
+
+impl AxisStencil {
+    /// The stencil of the points `t`.
+    pub fn new(t: [f64; 3]) -> Self {
+        let [t1, t2, t3] = t;
+        Self {
+            t,
+            numerator: [t2 * t2 - t3 * t3, t3 * t3 - t1 * t1, t1 * t1 - t2 * t2],
+            denominator: [t2 - t3, t3 - t1, t1 - t2],
+            spacing: (t1 - t2) * (t2 - t3) * (t3 - t1),
+            span: (t1 - t2).abs().max((t2 - t3).abs()).max((t1 - t3).abs()),
+        }
     }
-    let [t1, t2, t3] = t;
-    let [q1, q2, q3] = q;
-    // Eq. (12), numerator and denominator exactly as printed.
-    let numerator = q1 * (t2 * t2 - t3 * t3) + q2 * (t3 * t3 - t1 * t1) + q3 * (t1 * t1 - t2 * t2);
-    let denominator = 2.0 * (q1 * (t2 - t3) + q2 * (t3 - t1) + q3 * (t1 - t2));
-    // The interpolating parabola's leading coefficient (its second divided
-    // difference) is a = -denominator / (2 s), s = (t1 - t2)(t2 - t3)(t3 - t1).
-    // The axis is flat or convex when a span^2 >= -tol q_scale; multiplied
-    // by 2 |s| > 0 that is -denominator sign(s) span^2 >= -2 tol q_scale |s|,
-    // which spares a division in the inner loop of every decision.
-    let spacing = (t1 - t2) * (t2 - t3) * (t3 - t1);
-    let span = (t1 - t2).abs().max((t2 - t3).abs()).max((t1 - t3).abs());
-    let q_scale = q1.abs().max(q2.abs()).max(q3.abs());
-    let curvature = -denominator * spacing.signum() * span * span;
-    if spacing == 0.0
-        || !spacing.is_finite()
-        || !curvature.is_finite()
-        || curvature >= -2.0 * FLAT_TOLERANCE * q_scale * spacing.abs()
-        || denominator == 0.0
-    {
-        return AxisMaximum::NoMaximum;
+
+    /// The sample points `t_j`.
+    pub fn points(&self) -> [f64; 3] {
+        self.t
     }
-    let vertex = numerator / denominator;
-    if !vertex.is_finite() {
-        return AxisMaximum::NoMaximum;
+
+    /// Eq. (12) on the samples `q_j = Q(t_j)`: the vertex clamped to
+    /// `[lower, upper]`, or no maximum.
+    #[inline]
+    pub fn maximum(&self, q: [f64; 3], lower: f64, upper: f64) -> AxisMaximum {
+        if !q.iter().all(|v| v.is_finite()) {
+            return AxisMaximum::NoMaximum;
+        }
+        let [q1, q2, q3] = q;
+        let [n1, n2, n3] = self.numerator;
+        let [d1, d2, d3] = self.denominator;
+        // Eq. (12), numerator and denominator exactly as printed.
+        let numerator = q1 * n1 + q2 * n2 + q3 * n3;
+        let denominator = 2.0 * (q1 * d1 + q2 * d2 + q3 * d3);
+        // The interpolating parabola's leading coefficient (its second
+        // divided difference) is a = -denominator / (2 s). The axis is flat
+        // or convex when a span^2 >= -tol q_scale; multiplied by 2 |s| > 0
+        // that is -denominator sign(s) span^2 >= -2 tol q_scale |s|, which
+        // spares a division in the inner loop of every decision.
+        let (spacing, span) = (self.spacing, self.span);
+        let q_scale = q1.abs().max(q2.abs()).max(q3.abs());
+        let curvature = -denominator * spacing.signum() * span * span;
+        if spacing == 0.0
+            || !spacing.is_finite()
+            || !curvature.is_finite()
+            || curvature >= -2.0 * FLAT_TOLERANCE * q_scale * spacing.abs()
+            || denominator == 0.0
+        {
+            return AxisMaximum::NoMaximum;
+        }
+        let vertex = numerator / denominator;
+        if !vertex.is_finite() {
+            return AxisMaximum::NoMaximum;
+        }
+        AxisMaximum::Concave(vertex.clamp(lower, upper))
     }
-    AxisMaximum::Concave(vertex.clamp(lower, upper))
 }
 
 /// The most samples per axis the regression accepts.

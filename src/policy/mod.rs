@@ -463,6 +463,18 @@ pub struct Decision {
     pub axes_without_maximum: usize,
 }
 
+/// What a decision reports beside the input it wrote
+/// ([`DecisionPlan::decide_into`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sampled {
+    /// `Q(u)` at the chosen input.
+    pub q: f64,
+    /// How many times the policy sampled Q.
+    pub samples: u64,
+    /// Axes on which eq. (12) found no maximum (flat or convex restriction).
+    pub axes_without_maximum: usize,
+}
+
 /// A policy: a kind with its settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Policy {
@@ -482,45 +494,118 @@ impl Policy {
         }
     }
 
-    /// Chooses an input in `bounds` from samples of `q` alone.
+    /// The policy fixed to the input box `bounds`, for many decisions there.
     ///
     /// The settings must have passed [`PolicyParams::validate`] for this
-    /// dimension; `rng` is used by HOO only.
+    /// dimension.
+    pub fn plan<'a>(&'a self, bounds: &'a InputBox) -> DecisionPlan<'a> {
+        let axial = || axial::AxialPlan::new(bounds, &self.params);
+        let method = match self.kind {
+            PolicyKind::Manhattan => Method::Manhattan(axial()),
+            PolicyKind::ConvexSum => Method::ConvexSum(axial()),
+            PolicyKind::AxialSum => Method::AxialSum(axial()),
+            PolicyKind::Discrete => Method::Discrete,
+            PolicyKind::Hoot => Method::Hoot,
+            PolicyKind::Hoo => Method::Hoo,
+        };
+        DecisionPlan {
+            params: &self.params,
+            bounds,
+            method,
+        }
+    }
+
+    /// Chooses an input in `bounds` from samples of `q` alone: one decision
+    /// of [`Self::plan`]. `rng` is used by HOO only.
     pub fn decide(
         &self,
         q: &mut impl FnMut(&[f64]) -> f64,
         bounds: &InputBox,
         rng: &mut StdRng,
     ) -> Decision {
+        self.plan(bounds).decide(q, rng)
+    }
+}
+
+/// A policy fixed to an input box: what its decisions there share (the
+/// axial policies' [`axial::AxialPlan`]) is computed once.
+#[derive(Clone, Debug)]
+pub struct DecisionPlan<'a> {
+    params: &'a PolicyParams,
+    bounds: &'a InputBox,
+    method: Method,
+}
+
+/// A [`PolicyKind`] with what its decisions share.
+#[derive(Clone, Debug)]
+enum Method {
+    Manhattan(axial::AxialPlan),
+    ConvexSum(axial::AxialPlan),
+    AxialSum(axial::AxialPlan),
+    Discrete,
+    Hoot,
+    Hoo,
+}
+
+impl DecisionPlan<'_> {
+    /// The input box.
+    pub fn bounds(&self) -> &InputBox {
+        self.bounds
+    }
+
+    /// Chooses an input from samples of `q` alone and writes it to `u`
+    /// (length d_u). The axial policies allocate nothing.
+    pub fn decide_into(
+        &self,
+        q: &mut impl FnMut(&[f64]) -> f64,
+        rng: &mut StdRng,
+        u: &mut [f64],
+    ) -> Sampled {
         let mut samples = 0u64;
         let mut counted = |u: &[f64]| {
             samples += 1;
             q(u)
         };
-        let p = &self.params;
-        let (u, q_u, axes_without_maximum) = match self.kind {
-            PolicyKind::Manhattan => axial::manhattan(&mut counted, bounds, p),
-            PolicyKind::ConvexSum => axial::convex_sum(&mut counted, bounds, p),
-            PolicyKind::AxialSum => axial::axial_sum(&mut counted, bounds, p),
-            PolicyKind::Discrete => {
-                let (u, q) = grid::discrete(&mut counted, bounds, p.discrete_points);
-                (u, q, 0)
-            }
-            PolicyKind::Hoot => {
-                let (u, q) = grid::hoot(&mut counted, bounds, p.hoot_points, p.hoot_levels);
-                (u, q, 0)
-            }
-            PolicyKind::Hoo => {
+        let (p, bounds) = (self.params, self.bounds);
+        // A baseline's choice, copied into `u`.
+        let written = |u: &mut [f64], (chosen, q): (Vec<f64>, f64)| {
+            u.copy_from_slice(&chosen);
+            (q, 0)
+        };
+        let (q_u, axes_without_maximum) = match &self.method {
+            Method::Manhattan(plan) => plan.manhattan(&mut counted, u),
+            Method::ConvexSum(plan) => plan.convex_sum(&mut counted, u),
+            Method::AxialSum(plan) => plan.axial_sum(&mut counted, u),
+            Method::Discrete => written(u, grid::discrete(&mut counted, bounds, p.discrete_points)),
+            Method::Hoot => written(
+                u,
+                grid::hoot(&mut counted, bounds, p.hoot_points, p.hoot_levels),
+            ),
+            Method::Hoo => {
                 let budget = p
                     .samples_per_decision(PolicyKind::Hoo, bounds.dim())
                     .unwrap_or(MAX_SAMPLES_PER_DECISION);
-                let (u, q) = hoo::hoo(&mut counted, bounds, budget, rng);
-                (u, q, 0)
+                written(u, hoo::hoo(&mut counted, bounds, budget, rng))
             }
         };
+        Sampled {
+            q: q_u,
+            samples,
+            axes_without_maximum,
+        }
+    }
+
+    /// [`Self::decide_into`] a new vector.
+    pub fn decide(&self, q: &mut impl FnMut(&[f64]) -> f64, rng: &mut StdRng) -> Decision {
+        let mut u = vec![0.0; self.bounds.dim()];
+        let Sampled {
+            q,
+            samples,
+            axes_without_maximum,
+        } = self.decide_into(q, rng, &mut u);
         Decision {
             u,
-            q: q_u,
+            q,
             samples,
             axes_without_maximum,
         }

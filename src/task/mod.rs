@@ -14,18 +14,13 @@ pub mod cargo;
 pub mod rendezvous;
 pub mod rollout;
 
-use crate::policy::{Decision, Policy, PolicyError};
+use crate::policy::{Decision, DecisionPlan, Policy, PolicyError, Sampled};
 use crate::system::noise::NoiseModel;
 use crate::system::ControlAffine;
-use crate::value::QuadraticBasis;
+use crate::value::{BoundValue, QuadraticBasis};
 use rand::rngs::StdRng;
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
-
-/// The largest state dimension the allocation-free inner loop serves from
-/// the stack; larger states (the many-vehicle rendezvous) take one heap
-/// buffer per decision.
-pub const MAX_STACK_STATE_DIM: usize = 64;
 
 /// The largest state dimension a task may have.
 pub const MAX_STATE_DIM: usize = 1024;
@@ -117,52 +112,77 @@ pub fn decide<T: Task>(
     x: &[f64],
     rng: &mut StdRng,
 ) -> Decision {
-    decide_prepared(task, policy, theta, &task.system().prepare(x), rng)
+    let mut u = vec![0.0; task.system().input_bounds().dim()];
+    let Sampled {
+        q,
+        samples,
+        axes_without_maximum,
+    } = Decider::new(task, policy, theta).decide_at(x, rng, &mut u);
+    Decision {
+        u,
+        q,
+        samples,
+        axes_without_maximum,
+    }
 }
 
-/// [`decide`] from a state the model has already prepared.
-pub fn decide_prepared<T: Task>(
-    task: &T,
-    policy: &Policy,
-    theta: &[f64],
-    prepared: &<T::System as ControlAffine>::Prepared,
-    rng: &mut StdRng,
-) -> Decision {
-    decide_stochastic(task, policy, theta, prepared, None, rng)
+/// What one decision after another at the same theta shares: the policy
+/// fixed to the task's input box, V bound to theta (eq. 7) and room for
+/// `D(x, u)`. A decision then allocates nothing (axial policies).
+pub struct Decider<'a, T: Task> {
+    task: &'a T,
+    plan: DecisionPlan<'a>,
+    value: BoundValue<'a>,
+    x_next: Vec<f64>,
 }
 
-/// [`decide_prepared`] on the stochastic generative model `D(x, u) + w`
-/// (beyond the paper, [`crate::system::noise`]): every sample of Q draws its
-/// own process noise `w` from `noise`'s generator. `None`, or a noise model
-/// whose process noise is zero, samples exactly as [`decide_prepared`].
-pub fn decide_stochastic<T: Task>(
-    task: &T,
-    policy: &Policy,
-    theta: &[f64],
-    prepared: &<T::System as ControlAffine>::Prepared,
-    mut noise: Option<(&NoiseModel, &mut StdRng)>,
-    rng: &mut StdRng,
-) -> Decision {
-    let system = task.system();
-    let basis = task.basis();
-    let d_x = system.state_dim();
-    let mut stack = [0.0; MAX_STACK_STATE_DIM];
-    let mut heap = Vec::new();
-    let x_next = if d_x <= MAX_STACK_STATE_DIM {
-        &mut stack[..d_x]
-    } else {
-        heap.resize(d_x, 0.0);
-        &mut heap[..]
-    };
-    let value = basis.bind(theta);
-    let mut q = |u: &[f64]| {
-        system.step_prepared(prepared, u, x_next);
-        if let Some((model, noise_rng)) = noise.as_mut() {
-            model.perturb_process(noise_rng, x_next);
+impl<'a, T: Task> Decider<'a, T> {
+    /// The decider of `policy` on `task` at `theta`.
+    pub fn new(task: &'a T, policy: &'a Policy, theta: &'a [f64]) -> Self {
+        Self {
+            task,
+            plan: policy.plan(task.system().input_bounds()),
+            value: task.basis().bind(theta),
+            x_next: vec![0.0; task.system().state_dim()],
         }
-        value.value(x_next)
-    };
-    policy.decide(&mut q, system.input_bounds(), rng)
+    }
+
+    /// `V = theta^T F` (eq. 7).
+    pub fn value(&self) -> &BoundValue<'a> {
+        &self.value
+    }
+
+    /// One decision from a state the model has already prepared, written to
+    /// `u` (length d_u): the policy samples `Q(x, u) = theta^T F(D(x, u))`.
+    /// With `noise`, on the stochastic generative model `D(x, u) + w`
+    /// (beyond the paper, [`crate::system::noise`]): every sample of Q draws
+    /// its own process noise `w` from `noise`'s generator. `None`, or a
+    /// noise model whose process noise is zero, samples the model itself.
+    pub fn decide_into(
+        &mut self,
+        prepared: &<T::System as ControlAffine>::Prepared,
+        mut noise: Option<(&NoiseModel, &mut StdRng)>,
+        rng: &mut StdRng,
+        u: &mut [f64],
+    ) -> Sampled {
+        let system = self.task.system();
+        let (value, x_next) = (&self.value, &mut self.x_next);
+        let mut q = |u: &[f64]| {
+            system.step_prepared(prepared, u, x_next);
+            if let Some((model, noise_rng)) = noise.as_mut() {
+                model.perturb_process(noise_rng, x_next);
+            }
+            value.value(x_next)
+        };
+        self.plan.decide_into(&mut q, rng, u)
+    }
+
+    /// [`Self::decide_into`] at a state the model has not prepared yet,
+    /// without noise.
+    pub fn decide_at(&mut self, x: &[f64], rng: &mut StdRng, u: &mut [f64]) -> Sampled {
+        let prepared = self.task.system().prepare(x);
+        self.decide_into(&prepared, None, rng, u)
+    }
 }
 
 /// Checks what the learner and the planner assume of a task and a policy.

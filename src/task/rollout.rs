@@ -11,7 +11,7 @@
 //! the true state, plus process noise. Without either, it is the paper's
 //! planner bit for bit.
 
-use super::{decide_stochastic, validate_task, Task};
+use super::{validate_task, Decider, Task};
 use crate::policy::{Policy, PolicyError};
 use crate::system::noise::NoiseModel;
 use crate::system::plant::Plant;
@@ -270,22 +270,21 @@ impl<T: Task> Rollout<T> {
         self.noise
             .perturb_observation(&mut self.noise_rng, &mut observed);
         let process = (!self.noise.process_is_zero()).then_some((&self.noise, &mut self.noise_rng));
-        let decision = decide_stochastic(
-            &self.task,
-            &self.policy,
-            &self.theta,
+        let mut u = vec![0.0; system.input_bounds().dim()];
+        let decision = Decider::new(&self.task, &self.policy, &self.theta).decide_into(
             &system.prepare(&observed),
             process,
             &mut self.rng,
+            &mut u,
         );
         let mut x_next = vec![0.0; last.x.len()];
         match &mut self.plant {
-            Some(plant) => plant.advance(&last.x, &decision.u, &mut x_next, &mut self.noise_rng),
-            None => system.step(&last.x, &decision.u, &mut x_next),
+            Some(plant) => plant.advance(&last.x, &u, &mut x_next, &mut self.noise_rng),
+            None => system.step(&last.x, &u, &mut x_next),
         }
         self.noise.perturb_process(&mut self.noise_rng, &mut x_next);
         self.trajectory.samples += decision.samples;
-        last.u = Some(decision.u);
+        last.u = Some(u);
         self.steps += 1;
         let t_s = self.steps as f64 * system.dt_s();
         rows.push(TrajectoryRow {
