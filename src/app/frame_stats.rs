@@ -1,9 +1,11 @@
 //! The frame budget (issue 7): how long the lab's own work takes per frame
 //! (the panels' logic and their UI code, not egui's tessellation or the GPU).
 //! The shell logs, every [`REPORT_EVERY_S`] seconds while frames are drawn,
-//! the p50, p99 and maximum of the frames since the last summary
-//! (`frame logic: p50 ... ms, p99 ... ms, max ... ms over N frames`), which
-//! the browser test reads from the console.
+//! the p50, p99 and maximum of the frames since the last summary, and the
+//! p99 of its two parts, the panel's [`crate::app::Panel::logic`] (long
+//! work within [`WORK_BUDGET`]) and the UI code (`frame logic: p50 ... ms,
+//! p99 ... ms, max ... ms over N frames; panel logic p99 ... ms, UI p99 ...
+//! ms`), which the browser test reads from the console.
 
 use web_time::Duration;
 
@@ -22,10 +24,27 @@ const MAX_FRAMES: usize = 1200;
 /// The prefix of the logged summary (the browser test parses the line).
 pub const REPORT_PREFIX: &str = "frame logic:";
 
+/// One frame's logic, in s: all of it, and the panel's
+/// [`crate::app::Panel::logic`] within it (the rest is UI code).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FrameTime {
+    /// The whole frame's logic.
+    pub total_s: f64,
+    /// The panel's logic, its long work included.
+    pub logic_s: f64,
+}
+
+impl FrameTime {
+    /// The UI code's part.
+    fn ui_s(&self) -> f64 {
+        (self.total_s - self.logic_s).max(0.0)
+    }
+}
+
 /// Per-frame work times since the last summary.
 #[derive(Debug, Default)]
 pub struct FrameStats {
-    since_report_s: Vec<f64>,
+    since_report: Vec<FrameTime>,
     /// When the last summary was due, in s from the caller's origin.
     last_report_s: f64,
 }
@@ -34,40 +53,49 @@ impl FrameStats {
     /// Records one frame's work, in s, at `now_s` (s from any fixed
     /// origin); returns the summary line to log when one is due, and starts
     /// the next period.
-    pub fn record(&mut self, work_s: f64, now_s: f64) -> Option<String> {
-        if self.since_report_s.len() == MAX_FRAMES {
-            self.since_report_s.remove(0);
+    pub fn record(&mut self, frame: FrameTime, now_s: f64) -> Option<String> {
+        if self.since_report.len() == MAX_FRAMES {
+            self.since_report.remove(0);
         }
-        self.since_report_s.push(work_s);
+        self.since_report.push(frame);
         if now_s - self.last_report_s < REPORT_EVERY_S {
             return None;
         }
         self.last_report_s = now_s;
         let summary = self.summary();
-        self.since_report_s.clear();
+        self.since_report.clear();
         Some(summary)
     }
 
     /// The `q`-quantile (0..=1, nearest rank) of the frames since the last
     /// summary, in s.
     pub fn quantile_s(&self, q: f64) -> f64 {
-        if self.since_report_s.is_empty() {
+        self.quantile_of(q, |f| f.total_s)
+    }
+
+    /// The `q`-quantile of `part` of the frames since the last summary.
+    fn quantile_of(&self, q: f64, part: impl Fn(&FrameTime) -> f64) -> f64 {
+        if self.since_report.is_empty() {
             return 0.0;
         }
-        let mut sorted = self.since_report_s.clone();
+        let mut sorted: Vec<f64> = self.since_report.iter().map(part).collect();
         sorted.sort_by(f64::total_cmp);
         let rank = (q.clamp(0.0, 1.0) * sorted.len() as f64).ceil() as usize;
         sorted[rank.saturating_sub(1).min(sorted.len() - 1)]
     }
 
-    /// `"frame logic: p50 0.41 ms, p99 2.80 ms, max 3.10 ms over 300 frames"`.
+    /// `"frame logic: p50 0.41 ms, p99 2.80 ms, max 3.10 ms over 300 frames;
+    /// panel logic p99 2.10 ms, UI p99 0.90 ms"`.
     pub fn summary(&self) -> String {
         format!(
-            "{REPORT_PREFIX} p50 {:.2} ms, p99 {:.2} ms, max {:.2} ms over {} frames",
+            "{REPORT_PREFIX} p50 {:.2} ms, p99 {:.2} ms, max {:.2} ms over {} frames; \
+             panel logic p99 {:.2} ms, UI p99 {:.2} ms",
             1e3 * self.quantile_s(0.5),
             1e3 * self.quantile_s(0.99),
             1e3 * self.quantile_s(1.0),
-            self.since_report_s.len()
+            self.since_report.len(),
+            1e3 * self.quantile_of(0.99, |f| f.logic_s),
+            1e3 * self.quantile_of(0.99, FrameTime::ui_s),
         )
     }
 }
@@ -76,24 +104,39 @@ impl FrameStats {
 mod tests {
     use super::*;
 
+    /// A frame of `total_s` that is all UI.
+    fn frame_of(total_s: f64) -> FrameTime {
+        FrameTime {
+            total_s,
+            logic_s: 0.0,
+        }
+    }
+
     #[test]
     fn quantiles_are_nearest_ranks_of_the_frames_since_the_last_summary() {
         let mut stats = FrameStats::default();
         assert_eq!(stats.quantile_s(0.5), 0.0);
         // 1, 2, ..., 100 ms within the first period.
         for k in 1..=100 {
-            assert!(stats.record(k as f64 * 1e-3, 1.0).is_none());
+            let total_s = k as f64 * 1e-3;
+            let frame = FrameTime {
+                total_s,
+                logic_s: 0.25 * total_s,
+            };
+            assert!(stats.record(frame, 1.0).is_none());
         }
         assert!((stats.quantile_s(0.5) - 0.050).abs() < 1e-12);
         assert!((stats.quantile_s(0.99) - 0.099).abs() < 1e-12);
         assert!((stats.quantile_s(1.0) - 0.100).abs() < 1e-12);
-        let summary = stats.record(5e-3, REPORT_EVERY_S).unwrap();
+        let summary = stats.record(frame_of(5e-3), REPORT_EVERY_S).unwrap();
         assert!(
-            summary.ends_with("max 100.00 ms over 101 frames"),
+            summary.ends_with(
+                "max 100.00 ms over 101 frames; panel logic p99 24.75 ms, UI p99 74.25 ms"
+            ),
             "{summary}"
         );
         // The next period starts empty.
-        stats.record(2e-3, REPORT_EVERY_S + 1.0);
+        stats.record(frame_of(2e-3), REPORT_EVERY_S + 1.0);
         assert!((stats.quantile_s(1.0) - 2e-3).abs() < 1e-12);
     }
 
@@ -102,7 +145,7 @@ mod tests {
         let mut stats = FrameStats::default();
         // 12.5 s of frames at 10 per second: due at 5 s and 10 s.
         let due = (1..=125)
-            .filter(|&k| stats.record(1e-3, f64::from(k) * 0.1).is_some())
+            .filter(|&k| stats.record(frame_of(1e-3), f64::from(k) * 0.1).is_some())
             .count();
         assert_eq!(due, 2);
         assert!(stats

@@ -3,7 +3,7 @@
 //! (`#cargo?seed=3`: the panel shown and its settings; see
 //! [`super::url_state`]).
 
-use super::frame_stats::FrameStats;
+use super::frame_stats::{FrameStats, FrameTime};
 use super::import::{parse_import, settings_file, Imported, Imports, ReadFile, MAX_IMPORT_BYTES};
 use super::keys::{pressed, KeyAction, KEY_HELP};
 use super::notes::Notes;
@@ -70,6 +70,8 @@ pub struct LabApp {
     frame_start: Option<Instant>,
     /// The lab's own work per frame.
     frame_stats: FrameStats,
+    /// This frame's [`Panel::logic`], in s.
+    panel_logic_s: f64,
     /// When (egui time, s) the hash was last written, on the web.
     #[cfg(target_arch = "wasm32")]
     hash_written_s: f64,
@@ -156,6 +158,7 @@ impl LabApp {
             origin: Instant::now(),
             frame_start: None,
             frame_stats: FrameStats::default(),
+            panel_logic_s: 0.0,
             #[cfg(target_arch = "wasm32")]
             hash_written_s: 0.0,
             #[cfg(target_arch = "wasm32")]
@@ -672,7 +675,9 @@ impl eframe::App for LabApp {
             self.applied_theme = Some(self.theme);
         }
         if let Some(panel) = self.panels.get_mut(self.active) {
+            let start = Instant::now();
             panel.logic(ctx);
+            self.panel_logic_s = start.elapsed().as_secs_f64();
         }
     }
 
@@ -695,10 +700,11 @@ impl eframe::App for LabApp {
         }
         if let Some(start) = self.frame_start.take() {
             let now_s = self.origin.elapsed().as_secs_f64();
-            if let Some(summary) = self
-                .frame_stats
-                .record(start.elapsed().as_secs_f64(), now_s)
-            {
+            let frame = FrameTime {
+                total_s: start.elapsed().as_secs_f64(),
+                logic_s: std::mem::take(&mut self.panel_logic_s),
+            };
+            if let Some(summary) = self.frame_stats.record(frame, now_s) {
                 log::info!("{summary}");
             }
         }

@@ -233,9 +233,12 @@ async function main() {
     const reports = log.filter((line) => line.includes(FRAME_PREFIX)).slice(reportsBefore);
     if (reports.length < 2) fail(`${reports.length} "${FRAME_PREFIX}" reports in ${FRAME_SECONDS} s of learning and animation, expected 2 or more`);
     const frame = reports.map((line) => {
-      const m = line.match(/p50 ([0-9.]+) ms, p99 ([0-9.]+) ms, max ([0-9.]+) ms over ([0-9]+) frames/);
+      const m = line.match(/p50 ([0-9.]+) ms, p99 ([0-9.]+) ms, max ([0-9.]+) ms over ([0-9]+) frames; panel logic p99 ([0-9.]+) ms, UI p99 ([0-9.]+) ms/);
       return m
-        ? { p50: Number(m[1]), p99: Number(m[2]), max: Number(m[3]), frames: Number(m[4]) }
+        ? {
+          p50: Number(m[1]), p99: Number(m[2]), max: Number(m[3]), frames: Number(m[4]),
+          logicP99: Number(m[5]), uiP99: Number(m[6]),
+        }
         : fail(`unreadable report ${line}`);
     });
     const judged = frame.slice(1);
@@ -244,10 +247,13 @@ async function main() {
     const p99s = judged.map((f) => f.p99).sort((a, b) => a - b);
     const medianP99 = p99s[Math.floor(p99s.length / 2)];
     const worstP50 = Math.max(...judged.map((f) => f.p50));
+    const median = (values) => values.sort((a, b) => a - b)[Math.floor(values.length / 2)];
     const frameLine =
       `frame logic over ${frames} frames in ${judged.length} periods of 5 s after start-up: ` +
       `worst p50 ${worstP50.toFixed(2)} ms, median p99 ${medianP99.toFixed(2)} ms, worst p99 ${worst.p99.toFixed(2)} ms, ` +
-      `max ${Math.max(...judged.map((f) => f.max)).toFixed(2)} ms (start-up period: p99 ${frame[0].p99.toFixed(2)} ms)`;
+      `max ${Math.max(...judged.map((f) => f.max)).toFixed(2)} ms (start-up period: p99 ${frame[0].p99.toFixed(2)} ms); ` +
+      `median p99 of its parts: panel logic ${median(judged.map((f) => f.logicP99)).toFixed(2)} ms, ` +
+      `UI ${median(judged.map((f) => f.uiP99)).toFixed(2)} ms`;
     writeFileSync(join(OUT, "frame_logic.json"), JSON.stringify({
       line: frameLine,
       what: `the Cargo delivery panel learning and animating four policies for ${FRAME_SECONDS} s`,
