@@ -8,7 +8,7 @@
 
 use cafvi_lab::experiment::fig3::{self, Fig3Params};
 use cafvi_lab::experiment::fig4::{self, RankOneQuadratic};
-use cafvi_lab::policy::{InputBox, PolicyKind};
+use cafvi_lab::policy::{InputBox, Policy, PolicyKind};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use rand::rngs::StdRng;
 use rand::SeedableRng;
@@ -24,8 +24,11 @@ fn decision_d3(c: &mut Criterion) {
     let mut group = c.benchmark_group("decision_d3");
     for kind in PolicyKind::ALL {
         let mut rng = StdRng::seed_from_u64(0);
+        let policy = Policy::new(kind);
+        let plan = policy.plan(&bounds);
+        let mut u = [0.0; 3];
         group.bench_function(kind.key(), |b| {
-            b.iter(|| fig4::decide(kind, black_box(&q), &bounds, &mut rng))
+            b.iter(|| fig4::decide(&plan, black_box(&q), &mut rng, &mut u))
         });
     }
     group.finish();
@@ -50,8 +53,11 @@ fn axial_scaling(c: &mut Criterion) {
         group.throughput(Throughput::Elements(d_u as u64));
         for kind in PolicyKind::AXIAL {
             let mut rng = StdRng::seed_from_u64(0);
+            let policy = Policy::new(kind);
+            let plan = policy.plan(&bounds);
+            let mut u = vec![0.0; d_u];
             group.bench_with_input(BenchmarkId::new(kind.key(), d_u), &d_u, |b, _| {
-                b.iter(|| fig4::decide(kind, black_box(&q), &bounds, &mut rng))
+                b.iter(|| fig4::decide(&plan, black_box(&q), &mut rng, &mut u))
             });
         }
     }

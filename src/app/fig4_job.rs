@@ -12,7 +12,7 @@
 //! size and are not reported.
 
 use crate::experiment::fig4::{self, RankOneQuadratic};
-use crate::policy::{InputBox, PolicyKind, PolicyParams};
+use crate::policy::{InputBox, Policy, PolicyKind, PolicyParams};
 use rand::rngs::StdRng;
 use rand::SeedableRng;
 use web_time::{Duration, Instant};
@@ -102,7 +102,8 @@ pub struct Fig4Job {
     plan: Fig4Plan,
     measurements: Vec<Measurement>,
     current: usize,
-    problems: Vec<(InputBox, RankOneQuadratic)>,
+    /// The current dimension's problems: their shared box and quadratics.
+    problems: Option<(InputBox, Vec<RankOneQuadratic>)>,
     next_problem: usize,
     rng: StdRng,
 }
@@ -137,7 +138,7 @@ impl Fig4Job {
             plan,
             measurements,
             current: 0,
-            problems: Vec::new(),
+            problems: None,
             next_problem: 0,
             rng,
         }
@@ -221,12 +222,9 @@ impl Fig4Job {
             return;
         }
         let d_u = self.measurements[index].d_u;
-        match (0..PROBLEMS)
-            .map(|_| fig4::problem(d_u, &mut self.rng))
-            .collect::<Result<Vec<_>, _>>()
-        {
+        match fig4::problems(d_u, PROBLEMS, &mut self.rng) {
             Ok(problems) => {
-                self.problems = problems;
+                self.problems = Some(problems);
                 self.next_problem = 0;
                 self.measurements[index].status = Status::Measuring;
             }
@@ -257,13 +255,18 @@ impl Fig4Job {
             return false;
         }
         let n = m.batch_size.min(fits).max(1);
-        let kind = m.kind;
+        let Some((bounds, problems)) = &self.problems else {
+            return false;
+        };
+        let policy = Policy::new(m.kind);
+        let plan = policy.plan(bounds);
+        let mut u = vec![0.0; bounds.dim()];
         let mut samples = 0;
         let begin = Instant::now();
         for _ in 0..n {
-            let (bounds, q) = &self.problems[self.next_problem];
-            samples = fig4::decide(kind, q, bounds, &mut self.rng).samples;
-            self.next_problem = (self.next_problem + 1) % self.problems.len();
+            let q = &problems[self.next_problem % problems.len()];
+            samples = fig4::decide(&plan, q, &mut self.rng, &mut u).samples;
+            self.next_problem = (self.next_problem + 1) % problems.len();
         }
         let took = begin.elapsed();
 

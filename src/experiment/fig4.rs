@@ -8,7 +8,7 @@
 //! decision then measures the policy, not the test function. This module
 //! only builds the problems and counts samples; the caller times.
 
-use crate::policy::{Decision, InputBox, Policy, PolicyError, PolicyKind};
+use crate::policy::{DecisionPlan, InputBox, Policy, PolicyError, PolicyKind, Sampled};
 use rand::rngs::StdRng;
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
@@ -89,18 +89,31 @@ pub fn dimensions(kind: PolicyKind, max_dim: usize, max_samples: u64) -> Vec<usi
 
 /// A Fig. 4 problem: the box `[-3, 3]^d_u` and a random quadratic.
 pub fn problem(d_u: usize, rng: &mut StdRng) -> Result<(InputBox, RankOneQuadratic), PolicyError> {
-    Ok((
-        InputBox::symmetric(d_u, 3.0)?,
-        RankOneQuadratic::random(d_u, rng),
-    ))
+    let (bounds, mut quadratics) = problems(d_u, 1, rng)?;
+    Ok((bounds, quadratics.remove(0)))
 }
 
-/// One decision of `kind` on `q`.
-pub fn decide(
-    kind: PolicyKind,
-    q: &RankOneQuadratic,
-    bounds: &InputBox,
+/// `n` Fig. 4 problems at `d_u`, which share the box `[-3, 3]^d_u`.
+pub fn problems(
+    d_u: usize,
+    n: usize,
     rng: &mut StdRng,
-) -> Decision {
-    Policy::new(kind).decide(&mut |u| q.value(u), bounds, rng)
+) -> Result<(InputBox, Vec<RankOneQuadratic>), PolicyError> {
+    let bounds = InputBox::symmetric(d_u, 3.0)?;
+    let quadratics = (0..n.max(1))
+        .map(|_| RankOneQuadratic::random(d_u, rng))
+        .collect();
+    Ok((bounds, quadratics))
+}
+
+/// One decision on `q` of `plan`, a policy fixed to the problems' box (as
+/// a learner fixes it once for its system, [`crate::policy::Policy::plan`]);
+/// the input is written to `u`.
+pub fn decide(
+    plan: &DecisionPlan,
+    q: &RankOneQuadratic,
+    rng: &mut StdRng,
+    u: &mut [f64],
+) -> Sampled {
+    plan.decide_into(&mut |u| q.value(u), rng, u)
 }

@@ -13,7 +13,7 @@
 use crate::experiment::cargo::{self, CargoExperimentParams};
 use crate::experiment::fig3::{self, Fig3Params};
 use crate::experiment::fig4;
-use crate::policy::{PolicyError, PolicyKind};
+use crate::policy::{Policy, PolicyError, PolicyKind};
 use crate::system::ControlAffine;
 use crate::task::{Decider, Task};
 use rand::rngs::StdRng;
@@ -103,8 +103,11 @@ pub fn run_all(
     let (bounds, q) = fig4::problem(3, &mut StdRng::seed_from_u64(42))?;
     for kind in PolicyKind::PAPER {
         let mut rng = StdRng::seed_from_u64(0);
+        let policy = Policy::new(kind);
+        let plan = policy.plan(&bounds);
+        let mut u = [0.0; 3];
         time(format!("decision_d3/{}", kind.key()), &mut || {
-            black_box(fig4::decide(kind, black_box(&q), &bounds, &mut rng));
+            black_box(fig4::decide(&plan, black_box(&q), &mut rng, &mut u));
         });
     }
     let params = CargoExperimentParams::default();

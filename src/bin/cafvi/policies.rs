@@ -5,7 +5,7 @@ use crate::{print_json, progress, CliError};
 use cafvi_lab::experiment::fig3::{self, Fig3, Fig3Axes, Fig3Params, GridAxis, FIG3_POLICIES};
 use cafvi_lab::experiment::quadratic_problems::{self, MAX_BASELINE_SAMPLES};
 use cafvi_lab::experiment::{fig4, table2};
-use cafvi_lab::policy::PolicyKind;
+use cafvi_lab::policy::{Policy, PolicyKind};
 use clap::{Args, ValueEnum};
 use rand::rngs::StdRng;
 use rand::SeedableRng;
@@ -300,17 +300,18 @@ pub struct Fig4Args {
 
 /// Median time of one decision of `kind` at `d_u`, over a few batches.
 fn time_decision(kind: PolicyKind, d_u: usize, rng: &mut StdRng) -> Result<(f64, u64), CliError> {
-    let problems: Vec<_> = (0..8)
-        .map(|_| fig4::problem(d_u, rng))
-        .collect::<Result<_, _>>()?;
+    let (bounds, problems) = fig4::problems(d_u, 8, rng)?;
+    let policy = Policy::new(kind);
+    let plan = policy.plan(&bounds);
+    let mut u = vec![0.0; d_u];
     let mut per_decision = Vec::new();
     let mut samples = 0;
     for _ in 0..5 {
         let start = Instant::now();
         let mut count = 0u32;
         while count == 0 || (start.elapsed().as_secs_f64() < 0.02 && count < 100_000) {
-            let (bounds, q) = &problems[count as usize % problems.len()];
-            samples = fig4::decide(kind, q, bounds, rng).samples;
+            let q = &problems[count as usize % problems.len()];
+            samples = fig4::decide(&plan, q, rng, &mut u).samples;
             count += 1;
         }
         per_decision.push(start.elapsed().as_secs_f64() / count as f64);
