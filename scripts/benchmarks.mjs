@@ -100,7 +100,8 @@ function main() {
   p("## One decision on a d_u = 3 concave quadratic");
   p();
   p("`cargo bench --no-default-features --bench policies` (`decision_d3`: a random");
-  p("concave quadratic, box [-3, 3]^3).");
+  p("concave quadratic, box [-3, 3]^3; each policy is fixed to the box once, `Policy::plan`,");
+  p("as a learner fixes it for its system, and then decides).");
   p();
   const convex3 = get("decision_d3/convex_sum");
   table(
@@ -145,7 +146,9 @@ function main() {
   const step = stepBatch === undefined ? undefined : stepBatch / batch;
   p(`One sample of Q (a model step from a prepared state and theta^T F of the next state), ${batch} back to back`);
   p(`as a decision takes them: ${time(step)} a sample.`);
-  p("The physical limit of a decision is its samples times that; the rest is the policy's own work.");
+  p("A decision below prepares a new state and decides at a fixed theta (`task::Decider`, made once, as the");
+  p("learner and the planner make it). Its physical limit is its samples times the time a sample; the rest is");
+  p("the policy's own work.");
   p();
   const convexCargo = get("cargo_decision/convex_sum");
   table(
