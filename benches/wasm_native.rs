@@ -21,7 +21,10 @@ fn main() {
         }
     };
     for t in &timings {
-        println!("{:<36} {:>14.1} ns", t.name, t.median_ns);
+        println!(
+            "{:<36} {:>14.1} ns median, {:>14.1} ns fastest batch",
+            t.name, t.median_ns, t.fastest_ns
+        );
     }
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("target/bench");
     let json = serde_json::json!({ "runner": "native", "timings": timings });

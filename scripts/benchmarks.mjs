@@ -228,17 +228,23 @@ function main() {
   if (native && wasm) {
     p("## The browser against native");
     p();
-    p("The same cases (`experiment::timing`: batches of >= 20 ms, median of 11) natively");
+    p("The same cases (`experiment::timing`: 11 batches of >= 20 ms each) natively");
     p("(`cargo bench --no-default-features --bench wasm_native`) and in headless Chromium");
     p("on the release web build (`node tests/browser/bench.mjs dist`, the page `#bench`),");
-    p("one after the other on this machine. Goal (issue 7): wasm / native <= 1.5x.");
+    p("one after the other on this machine. The two runs are minutes apart and this machine's");
+    p("speed drifts between them, so the goal is judged on the fastest batch of each (other work");
+    p("only ever slows a batch); the medians' ratio is beside it. Goal (issue 7): wasm / native <= 1.5x.");
     p();
-    const byName = new Map(native.timings.map((t) => [t.name, t.median_ns]));
+    const byName = new Map(native.timings.map((t) => [t.name, t]));
     table(
-      ["case", "native", "wasm", "wasm / native", "goal"],
+      ["case", "native fastest", "wasm fastest", "wasm / native", "goal", "medians' ratio"],
       wasm.timings.map((t) => {
         const n = byName.get(t.name);
-        return [t.name, time(n), time(t.median_ns), ratio(t.median_ns, n), n ? verdict(t.median_ns / n <= 1.5) : "n/a"];
+        const nf = n?.fastest_ns;
+        return [
+          t.name, time(nf), time(t.fastest_ns), ratio(t.fastest_ns, nf),
+          nf ? verdict(t.fastest_ns / nf <= 1.5) : "n/a", ratio(t.median_ns, n?.median_ns),
+        ];
       }),
     );
   }

@@ -28,6 +28,10 @@ pub struct Timing {
     pub name: String,
     /// The median time of one operation, in ns.
     pub median_ns: f64,
+    /// One operation's time in the fastest batch, in ns: the estimate least
+    /// moved by other work on the machine (a batch is only ever slowed), so
+    /// the one two runs minutes apart compare best.
+    pub fastest_ns: f64,
     /// Operations timed in all.
     pub operations: u64,
 }
@@ -179,6 +183,7 @@ fn time_case(
     Timing {
         name,
         median_ns: per_op_ns[per_op_ns.len() / 2],
+        fastest_ns: per_op_ns[0],
         operations: batch * per_op_ns.len() as u64,
     }
 }
@@ -199,6 +204,7 @@ mod tests {
             clock.set(clock.get() + 1e-3)
         });
         assert!((t.median_ns - 1e6).abs() < 1e-3, "{t:?}");
+        assert!((t.fastest_ns - 1e6).abs() < 1e-3, "{t:?}");
         // 16 operations per batch is the first power of two over 10 ms.
         assert_eq!(t.operations, 16 * 3);
     }

@@ -49,16 +49,19 @@ async function main() {
     server.close();
     rmSync(profile, { recursive: true, force: true });
   }
-  const byName = new Map(native.timings.map((t) => [t.name, t.median_ns]));
+  // The fastest batch of each: the runs are minutes apart, and other work
+  // only ever slows a batch.
+  const byName = new Map(native.timings.map((t) => [t.name, t.fastest_ns]));
   const rows = wasm.timings.map((t) => ({
     name: t.name,
-    wasm_ns: t.median_ns,
+    wasm_ns: t.fastest_ns,
     native_ns: byName.get(t.name) ?? null,
-    ratio: byName.has(t.name) ? t.median_ns / byName.get(t.name) : null,
+    ratio: byName.has(t.name) ? t.fastest_ns / byName.get(t.name) : null,
   }));
   mkdirSync(OUT, { recursive: true });
   writeFileSync(join(OUT, "wasm.json"), JSON.stringify(wasm));
   writeFileSync(join(OUT, "wasm_native.json"), JSON.stringify({ rows }, null, 1));
+  console.log(`fastest batch of each, ns`);
   console.log(`${"case".padEnd(36)} ${"native ns".padStart(14)} ${"wasm ns".padStart(14)}  wasm/native`);
   for (const r of rows) {
     const ratio = r.ratio === null ? "n/a" : r.ratio.toFixed(2);
