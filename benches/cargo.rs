@@ -28,7 +28,8 @@ fn decision(c: &mut Criterion) {
         let policy = p.policy(kind);
         let mut rng = StdRng::seed_from_u64(0);
         // As the learner and the planner decide: theta fixed, a new state.
-        let mut decider = Decider::new(&task, &policy, &THETA);
+        let plan = policy.plan(task.system().input_bounds());
+        let mut decider = Decider::new(&task, &plan, &THETA);
         let mut u = [0.0; 3];
         group.bench_function(kind.key(), |b| {
             b.iter(|| decider.decide_at(black_box(&x), &mut rng, &mut u))

@@ -8,7 +8,8 @@
 
 use cafvi_lab::experiment::rendezvous::RendezvousExperimentParams;
 use cafvi_lab::policy::PolicyKind;
-use cafvi_lab::task::Decider;
+use cafvi_lab::system::ControlAffine;
+use cafvi_lab::task::{Decider, Task};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use rand::rngs::StdRng;
 use rand::SeedableRng;
@@ -38,7 +39,8 @@ fn decision(c: &mut Criterion) {
             let policy = p.policy(kind);
             let mut rng = StdRng::seed_from_u64(0);
             // As the learner and the planner decide: theta fixed, a new state.
-            let mut decider = Decider::new(&task, &policy, &theta);
+            let plan = policy.plan(task.system().input_bounds());
+            let mut decider = Decider::new(&task, &plan, &theta);
             let mut u = vec![0.0; d_u];
             group.bench_with_input(BenchmarkId::new(kind.key(), d_u), &x, |b, x| {
                 b.iter(|| decider.decide_at(black_box(x), &mut rng, &mut u))

@@ -17,7 +17,7 @@
 //! the transition of line 9 each draw process noise. Zero noise learns
 //! bit for bit as without it.
 
-use crate::policy::{Policy, PolicyError};
+use crate::policy::{DecisionPlan, Policy, PolicyError};
 use crate::system::noise::NoiseModel;
 use crate::system::ControlAffine;
 use crate::task::{validate_task, Decider, Task};
@@ -215,7 +215,8 @@ struct StateSet<P> {
 /// CAFVI, Algorithm 1, one iteration per [`Learner::step`].
 pub struct Learner<T: Task> {
     task: T,
-    policy: Policy,
+    /// The policy, fixed to the task's input box once for every decision.
+    plan: DecisionPlan,
     params: LearnParams,
     rng: StdRng,
     states: StateSet<<T::System as ControlAffine>::Prepared>,
@@ -254,9 +255,10 @@ impl<T: Task> Learner<T> {
         let mut rng = StdRng::seed_from_u64(seed);
         let states = draw_states(&task, &params, &mut rng)?;
         let d_g = task.basis().dim();
+        let plan = policy.plan(task.system().input_bounds());
         Ok(Self {
             task,
-            policy,
+            plan,
             params,
             rng,
             states,
@@ -326,7 +328,7 @@ impl<T: Task> Learner<T> {
 
     /// The policy.
     pub fn policy(&self) -> &Policy {
-        &self.policy
+        self.plan.policy()
     }
 
     /// The settings.
@@ -376,7 +378,7 @@ impl<T: Task> Learner<T> {
         let n_s = self.states.prepared.len();
         let end = partial.done.saturating_add(max_decisions.max(1)).min(n_s);
         let mut x_next = vec![0.0; system.state_dim()];
-        let mut decider = Decider::new(&self.task, &self.policy, &self.theta);
+        let mut decider = Decider::new(&self.task, &self.plan, &self.theta);
         let mut u = vec![0.0; system.input_bounds().dim()];
         for s in partial.done..end {
             let prepared = &self.states.prepared[s];

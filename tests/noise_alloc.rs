@@ -50,7 +50,8 @@ fn a_decision_allocates_nothing_exact_or_noisy() {
             if noisy {
                 policy.params.axis_samples = 7;
             }
-            let mut decider = Decider::new(&task, &policy, &theta);
+            let plan = policy.plan(task.system().input_bounds());
+            let mut decider = Decider::new(&task, &plan, &theta);
             let mut u = [0.0; 3];
             let before = ALLOCATIONS.load(Ordering::Relaxed);
             let decision = decider.decide_into(

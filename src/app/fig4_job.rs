@@ -264,7 +264,7 @@ impl Fig4Job {
         let mut samples = 0;
         let begin = Instant::now();
         for _ in 0..n {
-            let q = &problems[self.next_problem % problems.len()];
+            let q = &problems[self.next_problem];
             samples = fig4::decide(&plan, q, &mut self.rng, &mut u).samples;
             self.next_problem = (self.next_problem + 1) % problems.len();
         }

@@ -131,7 +131,8 @@ pub fn run_all(
         let policy = params.policy(kind);
         let mut rng = StdRng::seed_from_u64(0);
         // As the learner and the planner decide: theta fixed, a new state.
-        let mut decider = Decider::new(&task, &policy, &CARGO_THETA);
+        let plan = policy.plan(task.system().input_bounds());
+        let mut decider = Decider::new(&task, &plan, &CARGO_THETA);
         let mut u = [0.0; 3];
         time(format!("cargo_decision/{}", kind.key()), &mut || {
             black_box(decider.decide_at(black_box(&CARGO_STATE), &mut rng, &mut u));

@@ -498,7 +498,7 @@ impl Policy {
     ///
     /// The settings must have passed [`PolicyParams::validate`] for this
     /// dimension.
-    pub fn plan<'a>(&'a self, bounds: &'a InputBox) -> DecisionPlan<'a> {
+    pub fn plan(&self, bounds: &InputBox) -> DecisionPlan {
         let axial = || axial::AxialPlan::new(bounds, &self.params);
         let method = match self.kind {
             PolicyKind::Manhattan => Method::Manhattan(axial()),
@@ -509,8 +509,8 @@ impl Policy {
             PolicyKind::Hoo => Method::Hoo,
         };
         DecisionPlan {
-            params: &self.params,
-            bounds,
+            policy: self.clone(),
+            bounds: bounds.clone(),
             method,
         }
     }
@@ -528,11 +528,12 @@ impl Policy {
 }
 
 /// A policy fixed to an input box: what its decisions there share (the
-/// axial policies' [`axial::AxialPlan`]) is computed once.
+/// axial policies' [`axial::AxialPlan`]) is computed once. A learner or a
+/// planner keeps one for all its decisions.
 #[derive(Clone, Debug)]
-pub struct DecisionPlan<'a> {
-    params: &'a PolicyParams,
-    bounds: &'a InputBox,
+pub struct DecisionPlan {
+    policy: Policy,
+    bounds: InputBox,
     method: Method,
 }
 
@@ -547,10 +548,15 @@ enum Method {
     Hoo,
 }
 
-impl DecisionPlan<'_> {
+impl DecisionPlan {
+    /// The policy.
+    pub fn policy(&self) -> &Policy {
+        &self.policy
+    }
+
     /// The input box.
     pub fn bounds(&self) -> &InputBox {
-        self.bounds
+        &self.bounds
     }
 
     /// Chooses an input from samples of `q` alone and writes it to `u`
@@ -566,7 +572,7 @@ impl DecisionPlan<'_> {
             samples += 1;
             q(u)
         };
-        let (p, bounds) = (self.params, self.bounds);
+        let (p, bounds) = (&self.policy.params, &self.bounds);
         // A baseline's choice, copied into `u`.
         let written = |u: &mut [f64], (chosen, q): (Vec<f64>, f64)| {
             u.copy_from_slice(&chosen);

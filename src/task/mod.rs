@@ -117,7 +117,8 @@ pub fn decide<T: Task>(
         q,
         samples,
         axes_without_maximum,
-    } = Decider::new(task, policy, theta).decide_at(x, rng, &mut u);
+    } = Decider::new(task, &policy.plan(task.system().input_bounds()), theta)
+        .decide_at(x, rng, &mut u);
     Decision {
         u,
         q,
@@ -131,17 +132,18 @@ pub fn decide<T: Task>(
 /// `D(x, u)`. A decision then allocates nothing (axial policies).
 pub struct Decider<'a, T: Task> {
     task: &'a T,
-    plan: DecisionPlan<'a>,
+    plan: &'a DecisionPlan,
     value: BoundValue<'a>,
     x_next: Vec<f64>,
 }
 
 impl<'a, T: Task> Decider<'a, T> {
-    /// The decider of `policy` on `task` at `theta`.
-    pub fn new(task: &'a T, policy: &'a Policy, theta: &'a [f64]) -> Self {
+    /// The decider of `plan` (a policy fixed to the task's input box) on
+    /// `task` at `theta`.
+    pub fn new(task: &'a T, plan: &'a DecisionPlan, theta: &'a [f64]) -> Self {
         Self {
             task,
-            plan: policy.plan(task.system().input_bounds()),
+            plan,
             value: task.basis().bind(theta),
             x_next: vec![0.0; task.system().state_dim()],
         }

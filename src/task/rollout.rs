@@ -12,7 +12,7 @@
 //! planner bit for bit.
 
 use super::{validate_task, Decider, Task};
-use crate::policy::{Policy, PolicyError};
+use crate::policy::{DecisionPlan, Policy, PolicyError};
 use crate::system::noise::NoiseModel;
 use crate::system::plant::Plant;
 use crate::system::ControlAffine;
@@ -105,7 +105,8 @@ impl Trajectory {
 /// A closed-loop rollout of `policy` on `Q = theta^T F(D(x, u))`.
 pub struct Rollout<T: Task> {
     task: T,
-    policy: Policy,
+    /// The policy, fixed to the task's input box once for every decision.
+    plan: DecisionPlan,
     theta: Vec<f64>,
     params: RolloutParams,
     rng: StdRng,
@@ -152,9 +153,10 @@ impl<T: Task> Rollout<T> {
                 "max_duration_s / dt_s = {max_steps} steps exceeds the limit {MAX_STEPS}"
             )));
         }
+        let plan = policy.plan(task.system().input_bounds());
         let mut rollout = Self {
             task,
-            policy,
+            plan,
             theta,
             params,
             rng: StdRng::seed_from_u64(seed),
@@ -271,7 +273,7 @@ impl<T: Task> Rollout<T> {
             .perturb_observation(&mut self.noise_rng, &mut observed);
         let process = (!self.noise.process_is_zero()).then_some((&self.noise, &mut self.noise_rng));
         let mut u = vec![0.0; system.input_bounds().dim()];
-        let decision = Decider::new(&self.task, &self.policy, &self.theta).decide_into(
+        let decision = Decider::new(&self.task, &self.plan, &self.theta).decide_into(
             &system.prepare(&observed),
             process,
             &mut self.rng,
