@@ -253,9 +253,9 @@ function main() {
     p("## The frame budget");
     p();
     p(`The lab's own work per frame in headless Chromium (\`node tests/browser/run.mjs dist\`, ${run.frame_logic.what}):`);
-    const judged = run.frame_logic.reports.slice(1);
-    const worstP99 = Math.max(...judged.map((r) => r.p99));
-    p(`${run.frame_logic.line}. Goal (issue 7): p99 <= 4 ms: ${verdict(worstP99 <= 4)}.`);
+    const { frames, over_goal: over, goal_ms: goal } = run.frame_logic;
+    p(`${run.frame_logic.line}.`);
+    p(`Goal (issue 7): p99 <= ${goal} ms, that is at most 1 % of the frames over it: ${over} of ${frames} (${((100 * over) / frames).toFixed(1)} %), ${verdict(over <= 0.01 * frames)}.`);
     p();
   }
 

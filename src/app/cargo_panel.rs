@@ -17,7 +17,7 @@ use super::cargo_runs::{
 use super::cargo_scene::cargo_scene_ui;
 use super::export::{png_button_ui, table_buttons_ui};
 use super::fields::{f64_field_ui, refusal_ui, u64_field_ui};
-use super::frame_stats::WORK_BUDGET;
+use super::frame_stats::work_budget;
 use super::learned_theta::{LearnedTheta, SharedTheta};
 use super::palette::{policy_checkboxes_ui, policy_label_ui};
 use super::scene3d::OrbitCamera;
@@ -389,7 +389,7 @@ impl Panel for CargoPanel {
         let mut working = false;
         if let Some(runs) = &mut self.runs {
             if !runs.is_finished() {
-                runs.work(WORK_BUDGET);
+                runs.work(work_budget(ctx));
                 working = true;
             }
         }

@@ -3,16 +3,48 @@
 //! The shell logs, every [`REPORT_EVERY_S`] seconds while frames are drawn,
 //! the p50, p99 and maximum of the frames since the last summary, and the
 //! p99 of its two parts, the panel's [`crate::app::Panel::logic`] (long
-//! work within [`WORK_BUDGET`]) and the UI code (`frame logic: p50 ... ms,
-//! p99 ... ms, max ... ms over N frames; panel logic p99 ... ms, UI p99 ...
-//! ms`), which the browser test reads from the console.
+//! work within the frame's [`work_budget`]) and the UI code (`frame logic:
+//! p50 ... ms, p99 ... ms, max ... ms over N frames; panel logic p99 ... ms,
+//! UI p99 ... ms; K over the 4 ms goal`), which the browser test reads from
+//! the console.
+//!
+//! The work budget is what the goal leaves after the UI: [`FRAME_LOGIC_GOAL_S`]
+//! less the slowest UI of the last [`UI_WINDOW`] frames and
+//! [`HEAD_ROOM_S`], within [`MIN_WORK_BUDGET`] and [`MAX_WORK_BUDGET`].
+//! A slow UI (software rendering, a small laptop) so slows the learning, not
+//! the frames.
 
 use web_time::Duration;
 
-/// What a panel's long work (learning, planning, a figure's grid) may take
-/// per frame: under the goal of a p99 of 4 ms for all of a frame's logic, so
-/// the browser stays smooth. A part of the work always runs.
-pub const WORK_BUDGET: Duration = Duration::from_millis(3);
+/// The goal for all of a frame's logic, in s (issue 7: a p99 of 4 ms).
+pub const FRAME_LOGIC_GOAL_S: f64 = 4e-3;
+
+/// The most a panel's long work (learning, planning, a figure's grid) may
+/// take in one frame: where the UI is quick.
+pub const MAX_WORK_BUDGET: Duration = Duration::from_millis(3);
+
+/// The least: a part of the work always runs, however slow the UI.
+pub const MIN_WORK_BUDGET: Duration = Duration::from_micros(500);
+
+/// Head room, in s: for the last chunk of work, which may run past the
+/// budget, and for a UI slower than any of the last [`UI_WINDOW`] frames.
+pub const HEAD_ROOM_S: f64 = 1e-3;
+
+/// Frames whose UI time sets the next frame's work budget.
+pub const UI_WINDOW: usize = 16;
+
+const BUDGET_ID: &str = "cafvi-lab work budget";
+
+/// Sets this frame's work budget for the panels (the shell, each frame).
+pub fn set_work_budget(ctx: &egui::Context, budget: Duration) {
+    ctx.data_mut(|data| data.insert_temp(egui::Id::unique(BUDGET_ID), budget));
+}
+
+/// This frame's work budget: what the shell set, else [`MAX_WORK_BUDGET`].
+pub fn work_budget(ctx: &egui::Context) -> Duration {
+    ctx.data(|data| data.get_temp(egui::Id::unique(BUDGET_ID)))
+        .unwrap_or(MAX_WORK_BUDGET)
+}
 
 /// Seconds between two logged summaries.
 pub const REPORT_EVERY_S: f64 = 5.0;
@@ -47,6 +79,10 @@ pub struct FrameStats {
     since_report: Vec<FrameTime>,
     /// When the last summary was due, in s from the caller's origin.
     last_report_s: f64,
+    /// The UI time of the last [`UI_WINDOW`] frames, in s (a ring).
+    recent_ui_s: [f64; UI_WINDOW],
+    /// Frames recorded, ever (the ring's next slot, modulo its length).
+    recorded: usize,
 }
 
 impl FrameStats {
@@ -58,6 +94,8 @@ impl FrameStats {
             self.since_report.remove(0);
         }
         self.since_report.push(frame);
+        self.recent_ui_s[self.recorded % UI_WINDOW] = frame.ui_s();
+        self.recorded = self.recorded.wrapping_add(1);
         if now_s - self.last_report_s < REPORT_EVERY_S {
             return None;
         }
@@ -65,6 +103,18 @@ impl FrameStats {
         let summary = self.summary();
         self.since_report.clear();
         Some(summary)
+    }
+
+    /// The next frame's work budget: [`FRAME_LOGIC_GOAL_S`] less the slowest
+    /// UI of the last [`UI_WINDOW`] frames and [`HEAD_ROOM_S`], within
+    /// [`MIN_WORK_BUDGET`] and [`MAX_WORK_BUDGET`].
+    pub fn work_budget(&self) -> Duration {
+        let slowest_ui_s = self.recent_ui_s.iter().copied().fold(0.0, f64::max);
+        let left_s = FRAME_LOGIC_GOAL_S - HEAD_ROOM_S - slowest_ui_s;
+        Duration::from_secs_f64(left_s.clamp(
+            MIN_WORK_BUDGET.as_secs_f64(),
+            MAX_WORK_BUDGET.as_secs_f64(),
+        ))
     }
 
     /// The `q`-quantile (0..=1, nearest rank) of the frames since the last
@@ -85,17 +135,25 @@ impl FrameStats {
     }
 
     /// `"frame logic: p50 0.41 ms, p99 2.80 ms, max 3.10 ms over 300 frames;
-    /// panel logic p99 2.10 ms, UI p99 0.90 ms"`.
+    /// panel logic p99 2.10 ms, UI p99 0.90 ms; 2 over the 4 ms goal"`. The
+    /// count over the goal lets a reader of many summaries find the p99 of
+    /// all their frames: within the goal when at most 1 % are over it.
     pub fn summary(&self) -> String {
+        let over_goal = self
+            .since_report
+            .iter()
+            .filter(|f| f.total_s > FRAME_LOGIC_GOAL_S)
+            .count();
         format!(
             "{REPORT_PREFIX} p50 {:.2} ms, p99 {:.2} ms, max {:.2} ms over {} frames; \
-             panel logic p99 {:.2} ms, UI p99 {:.2} ms",
+             panel logic p99 {:.2} ms, UI p99 {:.2} ms; {over_goal} over the {} ms goal",
             1e3 * self.quantile_s(0.5),
             1e3 * self.quantile_s(0.99),
             1e3 * self.quantile_s(1.0),
             self.since_report.len(),
             1e3 * self.quantile_of(0.99, |f| f.logic_s),
             1e3 * self.quantile_of(0.99, FrameTime::ui_s),
+            1e3 * FRAME_LOGIC_GOAL_S,
         )
     }
 }
@@ -131,13 +189,49 @@ mod tests {
         let summary = stats.record(frame_of(5e-3), REPORT_EVERY_S).unwrap();
         assert!(
             summary.ends_with(
-                "max 100.00 ms over 101 frames; panel logic p99 24.75 ms, UI p99 74.25 ms"
+                "max 100.00 ms over 101 frames; panel logic p99 24.75 ms, UI p99 74.25 ms; \
+                 97 over the 4 ms goal"
             ),
             "{summary}"
         );
         // The next period starts empty.
         stats.record(frame_of(2e-3), REPORT_EVERY_S + 1.0);
         assert!((stats.quantile_s(1.0) - 2e-3).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_work_budget_is_what_the_goal_leaves_after_the_slowest_recent_ui() {
+        let mut stats = FrameStats::default();
+        assert_eq!(stats.work_budget(), MAX_WORK_BUDGET);
+        // Frames of work alone, no UI: the most, 4 - 1 = 3 ms.
+        let work_only = FrameTime {
+            total_s: 2e-3,
+            logic_s: 2e-3,
+        };
+        for k in 0..UI_WINDOW {
+            stats.record(work_only, k as f64 * 0.01);
+        }
+        assert_eq!(stats.work_budget(), MAX_WORK_BUDGET);
+        // One 1.5 ms UI among them: 4 - 1 - 1.5 = 1.5 ms.
+        stats.record(
+            FrameTime {
+                total_s: 3.5e-3,
+                logic_s: 2e-3,
+            },
+            0.5,
+        );
+        let budget = stats.work_budget().as_secs_f64();
+        assert!((budget - 1.5e-3).abs() < 1e-9, "{budget}");
+        // It counts until UI_WINDOW other frames have passed.
+        for k in 0..UI_WINDOW - 1 {
+            stats.record(frame_of(0.5e-3), 0.6 + k as f64 * 0.01);
+        }
+        assert!((stats.work_budget().as_secs_f64() - 1.5e-3).abs() < 1e-9);
+        stats.record(frame_of(0.5e-3), 0.9);
+        assert!((stats.work_budget().as_secs_f64() - 2.5e-3).abs() < 1e-9);
+        // A UI slower than the goal: the least, never nothing.
+        stats.record(frame_of(40e-3), 1.0);
+        assert_eq!(stats.work_budget(), MIN_WORK_BUDGET);
     }
 
     #[test]

@@ -11,7 +11,8 @@
 
 use super::export::{png_button_ui, table_buttons_ui};
 use super::fields::refusal_ui;
-use super::frame_stats::WORK_BUDGET;
+use super::frame_stats::work_budget;
+use web_time::Duration;
 use super::learned_theta::{LearnedTheta, SharedTheta};
 use super::learner_controls::{learner_controls_ui, LearnerSettings};
 use super::learner_plots::{learning_curve_ui, theta_plot_ui};
@@ -101,13 +102,13 @@ impl LearnerPanel {
         self.publish();
     }
 
-    /// Works within the frame budget towards at most `max_iterations`
-    /// iterations; returns how many were completed.
-    fn work(&mut self, max_iterations: usize) -> usize {
+    /// Works within `budget` towards at most `max_iterations` iterations;
+    /// returns how many were completed.
+    fn work(&mut self, budget: Duration, max_iterations: usize) -> usize {
         let Some(timed) = &mut self.learner else {
             return 0;
         };
-        let steps = timed.work(WORK_BUDGET, max_iterations);
+        let steps = timed.work(budget, max_iterations);
         self.residuals.extend(steps.iter().map(|s| s.residual));
         steps.len()
     }
@@ -289,7 +290,7 @@ impl Panel for LearnerPanel {
         } else {
             1
         };
-        let completed = self.work(wanted);
+        let completed = self.work(work_budget(ctx), wanted);
         if completed > 0 {
             self.stepping = false;
             self.publish();

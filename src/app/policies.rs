@@ -8,7 +8,7 @@
 use super::export::{png_button_ui, table_buttons_ui};
 use super::fig2_view::Fig2Data;
 use super::fig3_job::Fig3Job;
-use super::frame_stats::WORK_BUDGET;
+use super::frame_stats::work_budget;
 use super::heatmap::{colour_bar_ui, grid_image, HeatMap};
 use super::policies_controls::{self, PoliciesSettings};
 use super::table2_view::table2_ui;
@@ -382,7 +382,7 @@ impl Panel for PoliciesPanel {
         let Some(job) = self.job.as_mut() else {
             return;
         };
-        if job.step(WORK_BUDGET) {
+        if job.step(work_budget(ctx)) {
             if let Some(grid) = self.job.take().and_then(Fig3Job::finish) {
                 self.shown = Shown::new(grid);
             }

@@ -14,7 +14,7 @@
 //! marker show the learned controller's response.
 
 use super::fields::{refusal_ui, u64_field_ui};
-use super::frame_stats::WORK_BUDGET;
+use super::frame_stats::work_budget;
 use super::palette::policy_color;
 use super::rendezvous_scene::{rendezvous_scene_ui, top_view_ui};
 use super::scene3d::OrbitCamera;
@@ -31,7 +31,7 @@ use crate::task::rendezvous::{accumulated_reward, RendezvousMetrics, RendezvousT
 use crate::task::rollout::Rollout;
 use crate::task::Task as _;
 use egui_plot::{Legend, Line, MarkerShape, Plot, PlotPoints, Points, VLine};
-use web_time::Instant;
+use web_time::{Duration, Instant};
 
 /// One policy's plan, stepped over frames.
 pub struct Plan {
@@ -356,11 +356,12 @@ impl RendezvousPanel {
             .fold(0.0, f64::max)
     }
 
-    fn work(&mut self) -> bool {
+    /// Learns, then plans, for about `budget`; returns whether work is left.
+    fn work(&mut self, budget: Duration) -> bool {
         let start = Instant::now();
         match &mut self.stage {
             Stage::Learning(learner) => {
-                learner.work(WORK_BUDGET, usize::MAX);
+                learner.work(budget, usize::MAX);
                 self.learning_s = learner.compute_s;
                 if learner.learner.is_finished() {
                     let outcome = learner.learner.outcome();
@@ -379,7 +380,7 @@ impl RendezvousPanel {
                 let mut busy = false;
                 // Convex Sum first: it shows while the baselines still plan.
                 for plan in &mut self.plans {
-                    while !plan.rollout.is_finished() && start.elapsed() < WORK_BUDGET {
+                    while !plan.rollout.is_finished() && start.elapsed() < budget {
                         let t0 = Instant::now();
                         plan.rollout.step();
                         plan.compute_s += t0.elapsed().as_secs_f64();
@@ -520,7 +521,7 @@ impl Panel for RendezvousPanel {
     }
 
     fn logic(&mut self, ctx: &egui::Context) {
-        let busy = self.work();
+        let busy = self.work(work_budget(ctx));
         let duration = self.duration_s();
         if self.playing && duration > 0.0 {
             let dt = f64::from(ctx.input(|i| i.stable_dt)).min(0.1);

@@ -134,7 +134,7 @@ impl ReproduceJob {
                 max_dim: FIG4_MAX_DIM,
                 max_samples: FIG4_MAX_SAMPLES,
                 seed: 0,
-                frame_budget: super::frame_stats::WORK_BUDGET,
+                frame_budget: super::frame_stats::MAX_WORK_BUDGET,
             }))),
             Experiment::Table3 => trials(
                 cargo::table3_rule(&CargoExperimentParams::default()),

@@ -9,7 +9,7 @@
 
 use super::export::table_buttons_ui;
 use super::fields::refusal_ui;
-use super::frame_stats::WORK_BUDGET;
+use super::frame_stats::work_budget;
 use super::palette::{policy_checkboxes_ui, policy_label_ui};
 use super::reproduce_job::{ReproduceJob, RunRequest};
 use super::{Nav, Panel, RunCommand};
@@ -101,7 +101,7 @@ impl Panel for ReproducePanel {
 
     fn logic(&mut self, ctx: &egui::Context) {
         let Some(job) = &mut self.job else { return };
-        match job.work(WORK_BUDGET) {
+        match job.work(work_budget(ctx)) {
             Ok(Some(comparison)) => {
                 let took = job.compute_s;
                 self.results.insert(job.experiment(), (comparison, took));

@@ -6,7 +6,7 @@
 //! the curves fill in as units finish.
 
 use super::fields::{refusal_ui, u64_field_ui, usize_field_ui};
-use super::frame_stats::WORK_BUDGET;
+use super::frame_stats::work_budget;
 use super::palette::{policy_checkboxes_ui, policy_color, policy_marker};
 use super::robustness_job::RobustnessJob;
 use super::{Nav, Panel};
@@ -141,7 +141,7 @@ impl Panel for RobustnessPanel {
         if job.is_finished() {
             return;
         }
-        if let Err(reason) = job.work(WORK_BUDGET) {
+        if let Err(reason) = job.work(work_budget(ctx)) {
             self.error = Some(reason);
             self.job = None;
             return;

@@ -3,7 +3,7 @@
 //! (`#cargo?seed=3`: the panel shown and its settings; see
 //! [`super::url_state`]).
 
-use super::frame_stats::{FrameStats, FrameTime};
+use super::frame_stats::{set_work_budget, FrameStats, FrameTime};
 use super::import::{parse_import, settings_file, Imported, Imports, ReadFile, MAX_IMPORT_BYTES};
 use super::keys::{pressed, KeyAction, KEY_HELP};
 use super::notes::Notes;
@@ -674,6 +674,7 @@ impl eframe::App for LabApp {
             self.theme.apply(ctx);
             self.applied_theme = Some(self.theme);
         }
+        set_work_budget(ctx, self.frame_stats.work_budget());
         if let Some(panel) = self.panels.get_mut(self.active) {
             let start = Instant::now();
             panel.logic(ctx);

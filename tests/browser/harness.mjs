@@ -2,11 +2,13 @@
 // Debian's Chromium driven through playwright-core.
 //
 // Environment: CHROMIUM (default /usr/bin/chromium); CAFVI_WEBGPU=1 tries the
-// WebGPU path on SwiftShader instead of the default WebGL2 fallback.
+// WebGPU path on SwiftShader instead of the default WebGL2 fallback;
+// CAFVI_ISOLATE=0 keeps isolateMainThread from pinning anything.
 
+import { execFileSync } from "node:child_process";
 import { createServer } from "node:http";
-import { mkdtempSync, readFileSync } from "node:fs";
-import { tmpdir } from "node:os";
+import { mkdtempSync, readdirSync, readFileSync } from "node:fs";
+import { availableParallelism, tmpdir } from "node:os";
 import { extname, join, normalize, sep } from "node:path";
 import { chromium } from "playwright-core";
 
@@ -82,4 +84,96 @@ export async function launch(viewport, args = chromiumArgs()) {
     deviceScaleFactor: 1,
   });
   return { context, profile };
+}
+
+/** The ids of the processes under `root` (itself included), from /proc. */
+function processTree(root) {
+  const children = new Map();
+  for (const name of readdirSync("/proc")) {
+    if (!/^[0-9]+$/.test(name)) continue;
+    try {
+      // The parent is the 2nd field after the command's closing parenthesis.
+      const stat = readFileSync(`/proc/${name}/stat`, "utf8");
+      const parent = Number(stat.slice(stat.lastIndexOf(")") + 2).split(" ")[1]);
+      children.set(parent, [...(children.get(parent) ?? []), Number(name)]);
+    } catch {
+      // The process ended meanwhile.
+    }
+  }
+  const tree = [];
+  const queue = [root];
+  while (queue.length > 0) {
+    const pid = queue.pop();
+    tree.push(pid);
+    queue.push(...(children.get(pid) ?? []));
+  }
+  return tree;
+}
+
+/** Whether `pid` is a Chromium renderer. */
+function isRenderer(pid) {
+  try {
+    return readFileSync(`/proc/${pid}/cmdline`, "utf8").includes("--type=renderer");
+  } catch {
+    return false;
+  }
+}
+
+/**
+ * Gives the page's main thread a CPU of its own, as it has on a machine
+ * whose GPU draws: every renderer's main thread on CPU 0, and every other
+ * thread of this script's process tree (node, the browser, the GPU process
+ * with SwiftShader's software rasteriser, the renderers' other threads) on
+ * the other CPUs. Rechecks every second for new threads. Returns what it
+ * did (`what`, `isolated`) and `stop()`; on a machine where it cannot (not Linux,
+ * one CPU, no `taskset`, or CAFVI_ISOLATE=0) it pins nothing and says so.
+ */
+export function isolateMainThread() {
+  const cpus = availableParallelism();
+  const off = (why) => ({ what: `not isolated (${why})`, isolated: false, stop() {} });
+  if (process.env.CAFVI_ISOLATE === "0") return off("CAFVI_ISOLATE=0");
+  if (process.platform !== "linux" || cpus < 2) return off(`${cpus} CPU(s) on ${process.platform}`);
+  const rest = `1-${cpus - 1}`;
+  const taskset = (...args) => execFileSync("taskset", args, { stdio: "ignore" });
+  try {
+    taskset("-a", "-p", "-c", rest, String(process.pid));
+  } catch {
+    return off("no taskset");
+  }
+  const seen = new Map();
+  const pin = () => {
+    for (const pid of processTree(process.pid)) {
+      let threads;
+      try {
+        threads = readdirSync(`/proc/${pid}/task`).join(" ");
+      } catch {
+        continue;
+      }
+      if (seen.get(pid) === threads) continue;
+      try {
+        taskset("-a", "-p", "-c", rest, String(pid));
+        if (isRenderer(pid)) taskset("-p", "-c", "0", String(pid));
+        seen.set(pid, threads);
+      } catch {
+        // The process ended meanwhile.
+      }
+    }
+  };
+  pin();
+  const timer = setInterval(pin, 1000);
+  return {
+    what: `each renderer's main thread alone on CPU 0, all else on CPUs ${rest}`,
+    isolated: true,
+    /** Stops, and lets every thread run on every CPU again. */
+    stop() {
+      clearInterval(timer);
+      for (const pid of processTree(process.pid)) {
+        try {
+          taskset("-a", "-p", "-c", `0-${cpus - 1}`, String(pid));
+        } catch {
+          // The process ended meanwhile.
+        }
+      }
+    },
+  };
 }

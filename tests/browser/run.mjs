@@ -11,7 +11,7 @@ import { mkdirSync, readdirSync, rmSync, statSync, writeFileSync } from "node:fs
 import { join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
 import { inflateSync } from "node:zlib";
-import { BLANK, chromiumArgs, launch, serve } from "./harness.mjs";
+import { BLANK, chromiumArgs, isolateMainThread, launch, serve } from "./harness.mjs";
 
 const REPO = resolve(fileURLToPath(new URL("../..", import.meta.url)));
 const DIST = resolve(process.argv[2] ?? join(REPO, "dist"));
@@ -223,21 +223,25 @@ async function main() {
       panels: { cargo: { policies: ["discrete", "manhattan", "convex-sum", "axial-sum"], speed: 0.2 } },
     }));
     const reportsBefore = log.filter((line) => line.includes(FRAME_PREFIX)).length;
+    // The goal is the lab's own work, so the page's main thread gets a CPU
+    // of its own, as where a GPU draws; here SwiftShader rasterises on the CPUs.
+    const isolation = isolateMainThread();
     await page.goto(`${base}#cargo`);
     await waitForStart(4);
     await page.waitForTimeout(FRAME_SECONDS * 1000);
+    // The first report holds the start-up (the page's first frames); it is
+    // printed but not judged. Those after this point would hold the screenshot's.
+    const reports = log.filter((line) => line.includes(FRAME_PREFIX)).slice(reportsBefore);
+    isolation.stop();
     await page.screenshot({ path: join(OUT, "05-cargo-after-frame-budget.png") });
     checkNoErrors("while learning and animating");
-    // The first report holds the start-up (the page's first frames); it is
-    // printed but not judged.
-    const reports = log.filter((line) => line.includes(FRAME_PREFIX)).slice(reportsBefore);
     if (reports.length < 2) fail(`${reports.length} "${FRAME_PREFIX}" reports in ${FRAME_SECONDS} s of learning and animation, expected 2 or more`);
     const frame = reports.map((line) => {
-      const m = line.match(/p50 ([0-9.]+) ms, p99 ([0-9.]+) ms, max ([0-9.]+) ms over ([0-9]+) frames; panel logic p99 ([0-9.]+) ms, UI p99 ([0-9.]+) ms/);
+      const m = line.match(/p50 ([0-9.]+) ms, p99 ([0-9.]+) ms, max ([0-9.]+) ms over ([0-9]+) frames; panel logic p99 ([0-9.]+) ms, UI p99 ([0-9.]+) ms; ([0-9]+) over the ([0-9.]+) ms goal/);
       return m
         ? {
           p50: Number(m[1]), p99: Number(m[2]), max: Number(m[3]), frames: Number(m[4]),
-          logicP99: Number(m[5]), uiP99: Number(m[6]),
+          logicP99: Number(m[5]), uiP99: Number(m[6]), overGoal: Number(m[7]), goalMs: Number(m[8]),
         }
         : fail(`unreadable report ${line}`);
     });
@@ -248,15 +252,21 @@ async function main() {
     const medianP99 = p99s[Math.floor(p99s.length / 2)];
     const worstP50 = Math.max(...judged.map((f) => f.p50));
     const median = (values) => values.sort((a, b) => a - b)[Math.floor(values.length / 2)];
+    // The p99 of all the judged frames is within the goal when at most 1 % of them are over it.
+    const overGoal = judged.reduce((n, f) => n + f.overGoal, 0);
     const frameLine =
-      `frame logic over ${frames} frames in ${judged.length} periods of 5 s after start-up: ` +
+      `frame logic (${isolation.what}) over ${frames} frames in ${judged.length} periods of 5 s after start-up: ` +
+      `${overGoal} (${((100 * overGoal) / frames).toFixed(1)} %) over the ${judged[0].goalMs} ms goal, ` +
       `worst p50 ${worstP50.toFixed(2)} ms, median p99 ${medianP99.toFixed(2)} ms, worst p99 ${worst.p99.toFixed(2)} ms, ` +
       `max ${Math.max(...judged.map((f) => f.max)).toFixed(2)} ms (start-up period: p99 ${frame[0].p99.toFixed(2)} ms); ` +
       `median p99 of its parts: panel logic ${median(judged.map((f) => f.logicP99)).toFixed(2)} ms, ` +
       `UI ${median(judged.map((f) => f.uiP99)).toFixed(2)} ms`;
     writeFileSync(join(OUT, "frame_logic.json"), JSON.stringify({
       line: frameLine,
-      what: `the Cargo delivery panel learning and animating four policies for ${FRAME_SECONDS} s`,
+      what: `the Cargo delivery panel learning and animating four policies for ${FRAME_SECONDS} s; ${isolation.what}`,
+      frames,
+      over_goal: overGoal,
+      goal_ms: judged[0].goalMs,
       reports: frame,
     }));
     // One slow frame on a loaded machine is the p99 of a 5 s period at a few
