@@ -211,11 +211,13 @@ async function main() {
     if (version !== 1) fail(`the reset settings are ${stored}, expected version 1`);
     checkNoErrors("with damaged stored settings");
 
-    // 5. The frame budget: the Cargo delivery panel learns three thetas, plans
-    // four policies (Discrete's decisions take thousands of samples) and
-    // animates them at a fifth of real time, for FRAME_SECONDS; the lab logs
-    // its own work per frame (p50, p99, max of the frames since the last
-    // report) every 5 s.
+    // 5. The frame budget: for FRAME_SECONDS the Cargo delivery panel learns
+    // three thetas, then plans four policies (Discrete's decisions take
+    // thousands of samples) and animates them at a fifth of real time, as far
+    // as its work budget gets in that time (with software rendering at a few
+    // frames a second, learning alone can fill the minute); the lab logs its
+    // own work per frame (p50, p99, max of the frames since the last report,
+    // the count over the goal) every 5 s.
     await page.goto(`${base}${BLANK.slice(1)}`);
     await page.evaluate((state) => localStorage.setItem("cafvi-lab", state), JSON.stringify({
       version: 1,
