@@ -22,7 +22,7 @@ use super::timed_learner::TimedLearner;
 use super::{Nav, Panel, RunCommand};
 use crate::experiment::rendezvous::{fraction_along, RendezvousExperimentParams};
 use crate::learn::Learner;
-use crate::policy::{PolicyError, PolicyKind};
+use crate::policy::{shown, PolicyError, PolicyKind};
 use crate::system::cargo_plant::CargoDisturbance;
 use crate::system::noise::NoiseModel;
 use crate::system::rendezvous_plant::{RendezvousDisturbance, RendezvousPlant};
@@ -61,13 +61,17 @@ const GUST_RANGE_M_S2: std::ops::RangeInclusive<f64> = 0.0..=2.0;
 const LAG_RANGE_S: std::ops::RangeInclusive<f64> = 0.01..=0.5;
 const CABLE_RANGE_M: std::ops::RangeInclusive<f64> = 0.2..=2.0;
 
-/// `Some(why)` when `value` lies outside `range`.
-fn outside<T: PartialOrd + std::fmt::Debug + std::fmt::Display>(
-    what: &str,
-    range: std::ops::RangeInclusive<T>,
-    value: T,
-) -> Option<String> {
-    (!range.contains(&value)).then(|| format!("{what} must be in {range:?}, got {value}"))
+/// `Some(why)` when `value` lies outside `range` (NaN included); the
+/// numbers are [`shown`] short (`1e300`, not its 301 digits).
+fn outside(what: &str, range: std::ops::RangeInclusive<f64>, value: f64) -> Option<String> {
+    (!range.contains(&value)).then(|| {
+        format!(
+            "{what} must be in [{}, {}], got {}",
+            shown(*range.start()),
+            shown(*range.end()),
+            shown(value)
+        )
+    })
 }
 
 /// Beyond the paper: what the plans fly through that learning did not see.
@@ -115,7 +119,14 @@ impl Disturbance {
                     self.robot_accel_scale,
                 )
             })
-            .or_else(|| outside("axis samples k", AXIS_SAMPLES_RANGE, self.axis_samples))
+            .or_else(|| {
+                let (low, high) = (*AXIS_SAMPLES_RANGE.start(), *AXIS_SAMPLES_RANGE.end());
+                outside(
+                    "axis samples k",
+                    low as f64..=high as f64,
+                    self.axis_samples as f64,
+                )
+            })
             .or_else(|| outside("the gust sd (m/s^2)", GUST_RANGE_M_S2, self.gust_m_s2))
             .or_else(|| outside("the actuator lag (s)", LAG_RANGE_S, self.lag_s))
             .or_else(|| {
@@ -635,7 +646,7 @@ impl Panel for RendezvousPanel {
         if !(0.0..=4.0).contains(&self.robot_accel_m_s2) {
             return Some(format!(
                 "the robot accel limit must be in [0, 4] m/s^2, got {}",
-                self.robot_accel_m_s2
+                shown(self.robot_accel_m_s2)
             ));
         }
         self.disturbance.problem()
