@@ -1,11 +1,14 @@
 //! Fig. 6 under the 3-D view: the vehicle's position, its input (the
 //! acceleration `u`) and the load's swing over time, one colour per policy
 //! (the lab's palette), one line style per component; a vertical line marks
-//! the playback time.
+//! the playback time. The plots open on the longest run that reached the
+//! goal ([`opening_span_s`]); a run past it (a baseline run to the planner's
+//! cap) is named under them.
 
 use super::cargo_runs::CargoRuns;
 use super::decimate;
 use super::palette::policy_color;
+use crate::policy::PolicyKind;
 use crate::system::cargo::{INPUT_DIM, POSITION, SWING};
 use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints, VLine};
 
@@ -43,13 +46,63 @@ impl Quantity {
     }
 }
 
-fn quantity_plot_ui(ui: &mut egui::Ui, runs: &CargoRuns, q: Quantity, t_s: f64, size: egui::Vec2) {
+/// The time span the plots open on, in s, from each run's policy, duration
+/// and whether it reached the goal: the longest that reached it, so that a
+/// baseline run on to the planner's 100 s cap does not squeeze the others
+/// into a tenth of the width (`None`, all the data, while none has); and
+/// the note naming the runs that go on past it.
+fn opening_span_s(runs: &[(PolicyKind, f64, bool)]) -> (Option<f64>, Option<String>) {
+    let span_s = runs
+        .iter()
+        .filter(|&&(_, _, completed)| completed)
+        .map(|&(_, duration_s, _)| duration_s)
+        .reduce(f64::max);
+    let note = span_s.and_then(|span_s| {
+        let past: Vec<String> = runs
+            .iter()
+            .filter(|&&(_, duration_s, _)| duration_s > span_s)
+            .map(|(kind, duration_s, _)| format!("{} (to {duration_s:.1} s)", kind.label()))
+            .collect();
+        (!past.is_empty()).then(|| {
+            format!(
+                "The plots open on {span_s:.1} s, the longest run that reached the goal; {} {} \
+                 on past the right edge: drag a plot to see it, double-click to come back.",
+                past.join(", "),
+                if past.len() == 1 { "goes" } else { "go" }
+            )
+        })
+    });
+    (span_s, note)
+}
+
+/// How the plots open: `span` (see [`opening_span_s`]), and whether it
+/// changed since the last frame (then the plots are reset to it).
+#[derive(Clone, Copy)]
+struct Opening {
+    span_s: Option<f64>,
+    changed: bool,
+}
+
+fn quantity_plot_ui(
+    ui: &mut egui::Ui,
+    runs: &CargoRuns,
+    q: Quantity,
+    t_s: f64,
+    size: egui::Vec2,
+    opening: Opening,
+) {
     let weak = ui.visuals().weak_text_color();
     ui.vertical(|ui| {
         ui.set_width(size.x);
         ui.small(q.title());
-        Plot::new(format!("fig6 {}", q.title()))
-            .width(size.x)
+        let mut plot = Plot::new(format!("fig6 {}", q.title()));
+        if let Some(span_s) = opening.span_s {
+            plot = plot.default_x_bounds(0.0, span_s.max(0.1));
+        }
+        if opening.changed {
+            plot = plot.reset();
+        }
+        plot.width(size.x)
             .height(size.y)
             .link_axis(egui::Id::unique("fig6 link"), [true, false])
             .link_cursor(egui::Id::unique("fig6 link"), [true, false])
@@ -90,21 +143,75 @@ fn quantity_plot_ui(ui: &mut egui::Ui, runs: &CargoRuns, q: Quantity, t_s: f64, 
     });
 }
 
-/// The three Fig. 6 plots side by side (stacked when narrow).
+/// The three Fig. 6 plots side by side (stacked when narrow), and which
+/// runs go on past the span they open on.
 pub fn fig6_ui(ui: &mut egui::Ui, runs: &CargoRuns, t_s: f64, height: f32) {
     let all = [Quantity::Position, Quantity::Input, Quantity::Swing];
+    let shown: Vec<(PolicyKind, f64, bool)> = runs
+        .runs
+        .iter()
+        .filter_map(|run| {
+            let t = run.trajectory()?;
+            Some((run.kind, t.duration_s(), t.completed()))
+        })
+        .collect();
+    let (span_s, note) = opening_span_s(&shown);
+    let memory = egui::Id::unique("fig6 opening span");
+    let changed = ui.data(|d| d.get_temp::<Option<f64>>(memory)) != Some(span_s);
+    ui.data_mut(|d| d.insert_temp(memory, span_s));
+    let opening = Opening { span_s, changed };
     let spacing = ui.spacing().item_spacing.x;
     let width = ui.available_width();
     if width >= 900.0 {
         let w = (width - 2.0 * spacing) / 3.0 - 2.0;
         ui.horizontal(|ui| {
             for q in all {
-                quantity_plot_ui(ui, runs, q, t_s, egui::vec2(w, height));
+                quantity_plot_ui(ui, runs, q, t_s, egui::vec2(w, height), opening);
             }
         });
     } else {
         for q in all {
-            quantity_plot_ui(ui, runs, q, t_s, egui::vec2(width, height));
+            quantity_plot_ui(ui, runs, q, t_s, egui::vec2(width, height), opening);
         }
+    }
+    if let Some(note) = note {
+        ui.weak(note);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_plots_open_on_the_longest_run_that_reached_the_goal() {
+        use PolicyKind::{ConvexSum, Discrete, Manhattan};
+        // None reached it yet: all the data, no note.
+        assert_eq!(opening_span_s(&[]), (None, None));
+        assert_eq!(opening_span_s(&[(Discrete, 40.0, false)]), (None, None));
+        // All reached it: the longest, no note.
+        assert_eq!(
+            opening_span_s(&[(Manhattan, 9.9, true), (ConvexSum, 12.8, true)]),
+            (Some(12.8), None)
+        );
+        // Discrete at the cap: cut off, and named.
+        let (span, note) = opening_span_s(&[
+            (Manhattan, 9.9, true),
+            (Discrete, 100.0, false),
+            (ConvexSum, 12.8, true),
+        ]);
+        assert_eq!(span, Some(12.8));
+        let note = note.unwrap();
+        assert!(
+            note.starts_with("The plots open on 12.8 s, the longest run that reached the goal; Discrete (to 100.0 s) goes on"),
+            "{note}"
+        );
+        // A run still planning past the span is named too.
+        let (_, note) = opening_span_s(&[
+            (Manhattan, 9.9, true),
+            (Discrete, 30.0, false),
+            (ConvexSum, 12.0, false),
+        ]);
+        assert!(note.unwrap().contains("Discrete (to 30.0 s), Convex Sum (to 12.0 s) go on"));
     }
 }
