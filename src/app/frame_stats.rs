@@ -37,13 +37,12 @@ const BUDGET_ID: &str = "cafvi-lab work budget";
 
 /// Sets this frame's work budget for the panels (the shell, each frame).
 pub fn set_work_budget(ctx: &egui::Context, budget: Duration) {
-    ctx.data_mut(|data| data.insert_temp(egui::Id::unique(BUDGET_ID), budget));
+    super::frame_values::set(ctx, BUDGET_ID, budget);
 }
 
 /// This frame's work budget: what the shell set, else [`MAX_WORK_BUDGET`].
 pub fn work_budget(ctx: &egui::Context) -> Duration {
-    ctx.data(|data| data.get_temp(egui::Id::unique(BUDGET_ID)))
-        .unwrap_or(MAX_WORK_BUDGET)
+    super::frame_values::get(ctx, BUDGET_ID).unwrap_or(MAX_WORK_BUDGET)
 }
 
 /// Seconds between two logged summaries.

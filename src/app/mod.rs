@@ -62,6 +62,7 @@ mod fig2_view;
 mod fig3_job;
 mod fig4_job;
 mod frame_stats;
+mod frame_values;
 pub mod heatmap;
 pub mod import;
 mod keys;

@@ -6,13 +6,12 @@ const TEACHER_ID: &str = "cafvi-lab teacher mode";
 
 /// Sets teacher mode for this frame's panels.
 pub fn set(ctx: &egui::Context, on: bool) {
-    ctx.data_mut(|data| data.insert_temp(egui::Id::unique(TEACHER_ID), on));
+    super::frame_values::set(ctx, TEACHER_ID, on);
 }
 
 /// Whether teacher mode is on.
 pub fn is_on(ctx: &egui::Context) -> bool {
-    ctx.data(|data| data.get_temp(egui::Id::unique(TEACHER_ID)))
-        .unwrap_or(false)
+    super::frame_values::get(ctx, TEACHER_ID).unwrap_or(false)
 }
 
 /// Draws `add` (advanced controls) unless teacher mode is on.
