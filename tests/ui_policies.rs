@@ -103,7 +103,8 @@ fn small_grid(harness: &mut Harness<'_, LabApp>) -> Fig3Params {
     harness
         .get_by_role_and_label(Role::Slider, "rows")
         .set_value_accesskit(37.0);
-    harness.run();
+    // The new grid takes frames of work within the frame budget: step, not run.
+    harness.step();
     until_grid_done(harness, 2000);
     let mut params = Fig3Params::default();
     params.x.steps = 41;
@@ -130,7 +131,7 @@ fn the_policies_panel_reacts_to_a_slider_change() {
     harness
         .get_by_role_and_label(Role::Slider, "d")
         .set_value_accesskit(2.0);
-    harness.run();
+    harness.step();
     until_grid_done(&mut harness, 2000);
     params.d = 2.0;
     let after = table2_shown(&harness);
