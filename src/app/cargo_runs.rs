@@ -418,32 +418,46 @@ impl CargoRuns {
 
     /// Does work until `budget` is spent or all is done; at least one
     /// part of a learner iteration or a few rollout steps run per call.
+    /// An axial run is planned as soon as its theta is learned (its plan
+    /// takes milliseconds), so it plays while the next theta is learned; a
+    /// baseline's plan (thousands of samples per decision) waits until
+    /// learning is done.
     pub fn work(&mut self, budget: Duration) {
         let start = Instant::now();
         while !self.is_finished() && start.elapsed() < budget {
-            if let Some(job) = self
+            let learning = self
+                .learn_jobs
+                .iter()
+                .any(|j| !j.timed.learner.is_finished());
+            if self.advance_plans(start, budget, learning) {
+                continue;
+            }
+            let Some(job) = self
                 .learn_jobs
                 .iter_mut()
                 .find(|j| !j.timed.learner.is_finished())
-            {
-                job.timed
-                    .work(budget.saturating_sub(start.elapsed()), usize::MAX);
-                continue;
-            }
-            self.advance_plans(start, budget);
+            else {
+                break;
+            };
+            job.timed
+                .work(budget.saturating_sub(start.elapsed()), usize::MAX);
         }
     }
 
-    /// Starts the waiting plans whose theta is known and steps the first
-    /// unfinished one.
-    fn advance_plans(&mut self, start: Instant, budget: Duration) {
+    /// Starts the waiting plans whose theta is known (learned, or given)
+    /// and steps the first unfinished one, an axial one first; with
+    /// `axial_only`, a baseline's plan waits. Returns whether it planned.
+    fn advance_plans(&mut self, start: Instant, budget: Duration, axial_only: bool) -> bool {
         let mut starting = Vec::new();
         for (index, run) in self.runs.iter_mut().enumerate() {
-            if !matches!(run.state, PlanState::Waiting) {
+            if !matches!(run.state, PlanState::Waiting) || (axial_only && !run.kind.is_axial()) {
                 continue;
             }
             if let Some(i) = run.learn_index {
                 let job = &self.learn_jobs[i];
+                if !job.timed.learner.is_finished() {
+                    continue;
+                }
                 run.theta = Some(job.timed.learner.theta().to_vec());
                 run.viable = Some(job.timed.learner.viable());
                 run.origin = Some(ThetaOrigin::LearnedHere {
@@ -469,16 +483,20 @@ impl CargoRuns {
         // The cheap axial plans first, so that they show while a baseline's
         // (thousands of samples per decision) is still being planned.
         let planning = |r: &PlanRun| matches!(r.state, PlanState::Planning(_));
-        let next = self
+        let axial = self
             .runs
             .iter()
-            .position(|r| planning(r) && r.kind.is_axial())
-            .or_else(|| self.runs.iter().position(planning));
+            .position(|r| planning(r) && r.kind.is_axial());
+        let next = if axial_only {
+            axial
+        } else {
+            axial.or_else(|| self.runs.iter().position(planning))
+        };
         let Some(run) = next.map(|i| &mut self.runs[i]) else {
-            return;
+            return false;
         };
         let PlanState::Planning(rollout) = &mut run.state else {
-            return;
+            return false;
         };
         let per_check = steps_per_check(run.kind);
         while !rollout.is_finished() && start.elapsed() < budget {
@@ -498,5 +516,6 @@ impl CargoRuns {
                 metrics,
             };
         }
+        true
     }
 }
