@@ -178,7 +178,10 @@ fn bad_rendezvous_disturbances_in_a_link_are_refused_with_a_note() {
         ("disturbance.process_noise=NaN", "disturbance.process_noise"),
         ("disturbance.process_noise=5", "process noise must be in"),
         ("disturbance.robot_accel_scale=1e300", "true accel"),
-        ("disturbance.axis_samples=2", "axis samples k must be in [3, 21], got 2"),
+        (
+            "disturbance.axis_samples=2",
+            "axis samples k must be in [3, 21], got 2",
+        ),
         ("disturbance.gust_m_s2=-1", "gust sd (m/s^2) must be in"),
         ("disturbance.gust_m_s2=NaN", "disturbance.gust_m_s2"),
         (

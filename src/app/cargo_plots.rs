@@ -212,6 +212,8 @@ mod tests {
             (Discrete, 30.0, false),
             (ConvexSum, 12.0, false),
         ]);
-        assert!(note.unwrap().contains("Discrete (to 30.0 s), Convex Sum (to 12.0 s) go on"));
+        assert!(note
+            .unwrap()
+            .contains("Discrete (to 30.0 s), Convex Sum (to 12.0 s) go on"));
     }
 }

@@ -110,10 +110,9 @@ impl FrameStats {
     pub fn work_budget(&self) -> Duration {
         let slowest_ui_s = self.recent_ui_s.iter().copied().fold(0.0, f64::max);
         let left_s = FRAME_LOGIC_GOAL_S - HEAD_ROOM_S - slowest_ui_s;
-        Duration::from_secs_f64(left_s.clamp(
-            MIN_WORK_BUDGET.as_secs_f64(),
-            MAX_WORK_BUDGET.as_secs_f64(),
-        ))
+        Duration::from_secs_f64(
+            left_s.clamp(MIN_WORK_BUDGET.as_secs_f64(), MAX_WORK_BUDGET.as_secs_f64()),
+        )
     }
 
     /// The `q`-quantile (0..=1, nearest rank) of the frames since the last

@@ -12,7 +12,6 @@
 use super::export::{png_button_ui, table_buttons_ui};
 use super::fields::refusal_ui;
 use super::frame_stats::work_budget;
-use web_time::Duration;
 use super::learned_theta::{LearnedTheta, SharedTheta};
 use super::learner_controls::{learner_controls_ui, LearnerSettings};
 use super::learner_plots::{learning_curve_ui, theta_plot_ui};
@@ -22,6 +21,7 @@ use crate::learn::{LearnStatus, Learner};
 use crate::table::{number, Table};
 use crate::task::cargo::CargoTask;
 use crate::task::Task;
+use web_time::Duration;
 
 /// The label of the iteration count: `"Iteration 12 / 300"` (tests read it).
 pub fn iteration_label(iteration: usize, max: usize) -> String {

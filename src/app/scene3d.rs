@@ -171,28 +171,51 @@ pub fn line_3d(painter: &Painter, proj: &Projector, a: [f64; 3], b: [f64; 3], st
     }
 }
 
-/// A 3-D polyline, broken where points are behind the eye.
+/// Screen points closer than this to the last one kept are dropped from a
+/// polyline (a trajectory's 50 Hz rows are often much closer than a pixel).
+const MIN_SPACING_PX: f32 = 0.5;
+
+/// A 3-D polyline, broken where points are behind the eye
+/// ([`screen_pieces`]).
 pub fn polyline_3d(
     painter: &Painter,
     proj: &Projector,
     points: impl Iterator<Item = [f64; 3]>,
     stroke: Stroke,
 ) {
-    let mut piece: Vec<Pos2> = Vec::new();
-    for p in points {
-        match proj.project(p) {
-            Some(s) => piece.push(s),
-            None => {
-                if piece.len() > 1 {
-                    painter.add(egui::Shape::line(std::mem::take(&mut piece), stroke));
-                }
-                piece.clear();
-            }
-        }
-    }
-    if piece.len() > 1 {
+    for piece in screen_pieces(proj, points) {
         painter.add(egui::Shape::line(piece, stroke));
     }
+}
+
+/// The screen polylines of a 3-D one: a piece ends where a point is behind
+/// the eye; of each run of points within [`MIN_SPACING_PX`] of the last one
+/// kept only that one is kept, and a piece's last point always.
+fn screen_pieces(proj: &Projector, points: impl Iterator<Item = [f64; 3]>) -> Vec<Vec<Pos2>> {
+    let mut pieces = Vec::new();
+    let mut piece: Vec<Pos2> = Vec::new();
+    let mut skipped: Option<Pos2> = None;
+    let mut end_piece = |piece: &mut Vec<Pos2>, skipped: &mut Option<Pos2>| {
+        piece.extend(skipped.take());
+        if piece.len() > 1 {
+            pieces.push(std::mem::take(piece));
+        }
+        piece.clear();
+    };
+    for p in points {
+        match proj.project(p) {
+            Some(s) => match piece.last() {
+                Some(last) if last.distance(s) < MIN_SPACING_PX => skipped = Some(s),
+                _ => {
+                    skipped = None;
+                    piece.push(s);
+                }
+            },
+            None => end_piece(&mut piece, &mut skipped),
+        }
+    }
+    end_piece(&mut piece, &mut skipped);
+    pieces
 }
 
 /// A square grid on the plane `z = 0`, from `-half_m` to `half_m` in x and y
@@ -275,6 +298,45 @@ mod tests {
         for k in 0..3 {
             assert!((p[k] - q[k]).abs() < 1e-3, "{p:?} vs {q:?}");
         }
+    }
+
+    #[test]
+    fn a_polyline_keeps_its_ends_and_drops_points_within_half_a_pixel() {
+        let proj = OrbitCamera::default().projector(rect());
+        // 10 001 points 0.1 mm apart along a metre: a few hundred pixels.
+        let line = (0..=10_000).map(|k| [-0.5 + 1e-4 * f64::from(k), 0.0, 0.0]);
+        let pieces = screen_pieces(&proj, line);
+        assert_eq!(pieces.len(), 1);
+        let piece = &pieces[0];
+        let (first, last) = (
+            proj.project([-0.5, 0.0, 0.0]),
+            proj.project([0.5, 0.0, 0.0]),
+        );
+        assert_eq!(piece.first().copied(), first);
+        assert_eq!(piece.last().copied(), last);
+        let length = first.unwrap().distance(last.unwrap());
+        assert!(
+            piece.len() < 10_001 && piece.len() as f32 <= 2.0 * length + 2.0,
+            "{}",
+            piece.len()
+        );
+        assert!(piece
+            .windows(2)
+            .rev()
+            .skip(1)
+            .all(|w| w[0].distance(w[1]) >= MIN_SPACING_PX));
+        // A point behind the eye splits it in two.
+        let camera = OrbitCamera::default();
+        let (e, t) = (camera.eye_m(), camera.target_m);
+        let behind = [0, 1, 2].map(|k| f64::from(2.0 * e[k] - t[k]));
+        let points = [
+            [-0.5, 0.0, 0.0],
+            [0.0, 0.0, 0.0],
+            behind,
+            [0.0, 0.5, 0.0],
+            [0.5, 0.5, 0.0],
+        ];
+        assert_eq!(screen_pieces(&proj, points.into_iter()).len(), 2);
     }
 
     #[test]

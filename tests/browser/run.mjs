@@ -30,6 +30,11 @@ const FRAME_SECONDS = Number(process.env.CAFVI_FRAME_SECONDS ?? 60);
 const FRAME_P99_FAIL_MS = 50;
 const FRAME_P50_FAIL_MS = 20;
 const FRAME_PREFIX = "frame logic:";
+// The frame budget check's window: smaller than VIEWPORT, because software
+// rendering holds a 1280 x 800 page to about 3 frames a second here, and at
+// that rate the minute's work budget does not get past learning to planning
+// and animation (about 8 frames a second at this size).
+const FRAME_VIEWPORT = { width: 800, height: 500 };
 
 /** Decodes an 8-bit, non-interlaced RGB or RGBA PNG (what Chromium writes). */
 function decodePng(png) {
@@ -211,13 +216,12 @@ async function main() {
     if (version !== 1) fail(`the reset settings are ${stored}, expected version 1`);
     checkNoErrors("with damaged stored settings");
 
-    // 5. The frame budget: for FRAME_SECONDS the Cargo delivery panel learns
-    // three thetas, then plans four policies (Discrete's decisions take
-    // thousands of samples) and animates them at a fifth of real time, as far
-    // as its work budget gets in that time (with software rendering at a few
-    // frames a second, learning alone can fill the minute); the lab logs its
-    // own work per frame (p50, p99, max of the frames since the last report,
-    // the count over the goal) every 5 s.
+    // 5. The frame budget: for FRAME_SECONDS, in a FRAME_VIEWPORT window, the
+    // Cargo delivery panel learns three thetas and plans and animates each at
+    // a fifth of real time as soon as it is learned, then plans Discrete
+    // (thousands of samples per decision); the lab logs its own work per
+    // frame (p50, p99, max of the frames since the last report, the count
+    // over the goal) every 5 s.
     await page.goto(`${base}${BLANK.slice(1)}`);
     await page.evaluate((state) => localStorage.setItem("cafvi-lab", state), JSON.stringify({
       version: 1,
@@ -228,6 +232,7 @@ async function main() {
     // The goal is the lab's own work, so the page's main thread gets a CPU
     // of its own, as where a GPU draws; here SwiftShader rasterises on the CPUs.
     const isolation = isolateMainThread();
+    await page.setViewportSize(FRAME_VIEWPORT);
     await page.goto(`${base}#cargo`);
     await waitForStart(4);
     await page.waitForTimeout(FRAME_SECONDS * 1000);
@@ -236,6 +241,7 @@ async function main() {
     const reports = log.filter((line) => line.includes(FRAME_PREFIX)).slice(reportsBefore);
     isolation.stop();
     await page.screenshot({ path: join(OUT, "05-cargo-after-frame-budget.png") });
+    await page.setViewportSize(VIEWPORT);
     checkNoErrors("while learning and animating");
     if (reports.length < 2) fail(`${reports.length} "${FRAME_PREFIX}" reports in ${FRAME_SECONDS} s of learning and animation, expected 2 or more`);
     const frame = reports.map((line) => {
@@ -265,7 +271,7 @@ async function main() {
       `UI ${median(judged.map((f) => f.uiP99)).toFixed(2)} ms`;
     writeFileSync(join(OUT, "frame_logic.json"), JSON.stringify({
       line: frameLine,
-      what: `the Cargo delivery panel learning and animating four policies for ${FRAME_SECONDS} s; ${isolation.what}`,
+      what: `the Cargo delivery panel learning, planning and animating four policies for ${FRAME_SECONDS} s in a ${FRAME_VIEWPORT.width} x ${FRAME_VIEWPORT.height} window; ${isolation.what}`,
       frames,
       over_goal: overGoal,
       goal_ms: judged[0].goalMs,
