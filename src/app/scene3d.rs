@@ -175,8 +175,8 @@ pub fn line_3d(painter: &Painter, proj: &Projector, a: [f64; 3], b: [f64; 3], st
 /// polyline (a trajectory's 50 Hz rows are often much closer than a pixel).
 const MIN_SPACING_PX: f32 = 0.5;
 
-/// A 3-D polyline, broken where points are behind the eye
-/// ([`screen_pieces`]).
+/// A 3-D polyline, broken where points are behind the eye, without the
+/// points closer than half a pixel to the last one drawn.
 pub fn polyline_3d(
     painter: &Painter,
     proj: &Projector,
