@@ -12,7 +12,7 @@
 //! size and are not reported.
 
 use crate::experiment::fig4::{self, RankOneQuadratic};
-use crate::policy::{InputBox, Policy, PolicyKind, PolicyParams};
+use crate::policy::{DecisionPlan, Policy, PolicyKind, PolicyParams};
 use rand::rngs::StdRng;
 use rand::SeedableRng;
 use web_time::{Duration, Instant};
@@ -102,8 +102,9 @@ pub struct Fig4Job {
     plan: Fig4Plan,
     measurements: Vec<Measurement>,
     current: usize,
-    /// The current dimension's problems: their shared box and quadratics.
-    problems: Option<(InputBox, Vec<RankOneQuadratic>)>,
+    /// The current measurement's policy, fixed to its problems' shared box,
+    /// and their quadratics.
+    problems: Option<(DecisionPlan, Vec<RankOneQuadratic>)>,
     next_problem: usize,
     rng: StdRng,
 }
@@ -223,8 +224,8 @@ impl Fig4Job {
         }
         let d_u = self.measurements[index].d_u;
         match fig4::problems(d_u, PROBLEMS, &mut self.rng) {
-            Ok(problems) => {
-                self.problems = Some(problems);
+            Ok((bounds, quadratics)) => {
+                self.problems = Some((Policy::new(kind).plan(&bounds), quadratics));
                 self.next_problem = 0;
                 self.measurements[index].status = Status::Measuring;
             }
@@ -255,17 +256,15 @@ impl Fig4Job {
             return false;
         }
         let n = m.batch_size.min(fits).max(1);
-        let Some((bounds, problems)) = &self.problems else {
+        let Some((plan, problems)) = &self.problems else {
             return false;
         };
-        let policy = Policy::new(m.kind);
-        let plan = policy.plan(bounds);
-        let mut u = vec![0.0; bounds.dim()];
+        let mut u = vec![0.0; plan.bounds().dim()];
         let mut samples = 0;
         let begin = Instant::now();
         for _ in 0..n {
             let q = &problems[self.next_problem];
-            samples = fig4::decide(&plan, q, &mut self.rng, &mut u).samples;
+            samples = fig4::decide(plan, q, &mut self.rng, &mut u).samples;
             self.next_problem = (self.next_problem + 1) % problems.len();
         }
         let took = begin.elapsed();
