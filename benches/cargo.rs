@@ -86,6 +86,10 @@ fn table3_trial(c: &mut Criterion) {
             b.iter(|| cargo::trial(&p, kind, black_box(3), &now).unwrap())
         });
     }
+    // The three learned together on shared state sets, as `cafvi table3` runs them.
+    group.bench_function("axial_together", |b| {
+        b.iter(|| cargo::trials(&p, &PolicyKind::AXIAL, black_box(3), &now).unwrap())
+    });
     group.finish();
 }
 

@@ -176,7 +176,11 @@ function main() {
   p();
   table(
     ["one Table 3 trial (learn + plan from 3 m)", "median"],
-    POLICIES.slice(0, 3).map(([k, l]) => [l, time(get(`cargo_table3_trial/${k}`))]),
+    [
+      ...POLICIES.slice(0, 3).map(([k, l]) => [l, time(get(`cargo_table3_trial/${k}`))]),
+      ["the three, learned together on shared state sets (as `cafvi table3` runs them)",
+        time(get("cargo_table3_trial/axial_together"))],
+    ],
   );
   // Table 3 is learning, mostly: 100 trials x 300 iterations x n_s = 1000 states x (a decision's
   // samples + the transition), each one sample of Q, spread over the cores.
@@ -192,7 +196,9 @@ function main() {
   p();
   if (run.table3_axial_s !== undefined) {
     p(`Table 3 for the three axial policies, 100 trials (\`${run.table3_axial_command}\`): ` +
-      `${run.table3_axial_s.toFixed(1)} s wall on ${run.cpus} cores; goal <= 10 s: ${verdict(run.table3_axial_s <= 10)}.`);
+      `${run.table3_axial_s.toFixed(1)} s wall on ${run.cpus} cores` +
+      `${run.table3_axial_runs_s ? `, the median of ${run.table3_axial_runs_s.length} runs (${run.table3_axial_runs_s.map((t) => t.toFixed(1)).join(", ")} s)` : ""}` +
+      `; goal <= 10 s: ${verdict(run.table3_axial_s <= 10)}.`);
     p();
   }
   if (run.table3_baselines_s !== undefined) {

@@ -41,7 +41,11 @@ wall_s() {
     awk -v a="$start" -v b="$end" 'BEGIN { printf "%.3f\n", b - a }' 
 }
 axial_cmd="cafvi table3 --trials 100 --seed 0 --policies manhattan,axial-sum,convex-sum --json"
-axial_s=$(wall_s target/release/$axial_cmd)
+# Three runs, as this machine's speed wanders by 10 % from run to run; the median is judged.
+axial_runs=()
+for _ in 1 2 3; do axial_runs+=("$(wall_s target/release/$axial_cmd)"); done
+axial_s=$(printf '%s\n' "${axial_runs[@]}" | sort -g | sed -n 2p)
+axial_list=$(IFS=,; echo "${axial_runs[*]}")
 extra=""
 if [ "$baselines" = 1 ]; then
     base_cmd="cafvi table3 --trials 10 --seed 0 --policies discrete,hoot --json"
@@ -54,6 +58,6 @@ cat > target/bench/run.json <<JSON
  "rustc":"$(rustc --version)","date":"$(date -u +%Y-%m-%d)",
  "load_before":"$load_before","load_after":"$(load)",
  "frame_logic":$(cat target/browser/frame_logic.json),
- "table3_axial_s":$axial_s,"table3_axial_command":"$axial_cmd"$extra}
+ "table3_axial_s":$axial_s,"table3_axial_runs_s":[$axial_list],"table3_axial_command":"$axial_cmd"$extra}
 JSON
 node scripts/benchmarks.mjs

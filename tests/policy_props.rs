@@ -162,6 +162,20 @@ proptest! {
             prop_assert!(case.bounds.contains(&d.u), "{kind} left the box: {:?}", d.u);
         }
     }
+
+    /// A decision draws from the generator only where its policy says it
+    /// does, which lets learners with one seed share their state sets
+    /// (`LearnerGroup`).
+    #[test]
+    fn only_the_policies_that_say_so_draw_random_numbers(case in case(3, false)) {
+        for kind in PolicyKind::ALL {
+            let policy = Policy::new(kind);
+            let mut rng = StdRng::seed_from_u64(11);
+            policy.decide(&mut |u| case.q.value(u), &case.bounds, &mut rng);
+            let untouched = rng == StdRng::seed_from_u64(11);
+            prop_assert_eq!(untouched, !kind.draws_random_numbers(), "{}", kind);
+        }
+    }
 }
 
 #[test]

@@ -7,7 +7,7 @@
 //! closure (seconds, from any origin) that the caller supplies.
 
 use super::stepped::{LearnThenPlan, Phase, PlanRule};
-use crate::learn::{LearnOutcome, LearnParams, Learner};
+use crate::learn::{LearnOutcome, LearnParams, Learner, LearnerGroup};
 use crate::policy::{Policy, PolicyError, PolicyKind, PolicyParams};
 use crate::system::cargo::{CargoSystem, INPUT_DIM, STATE_DIM, SWING};
 use crate::system::cargo_plant::{CargoDisturbance, CargoPlant};
@@ -137,6 +137,33 @@ pub fn learn(
     Ok(params.learner(kind, seed)?.run())
 }
 
+/// The learning runs of `seed` for every policy of `kinds`, each with its
+/// learning time in s as `now` told: one [`LearnerGroup`], so the policies
+/// that draw no random numbers learn on state sets drawn once for all of
+/// them, each theta bit for bit as [`learn`]'s (Fig. 5).
+pub fn learn_together(
+    params: &CargoExperimentParams,
+    kinds: &[PolicyKind],
+    seed: u64,
+    now: &dyn Fn() -> f64,
+) -> Result<Vec<(LearnOutcome, f64)>, PolicyError> {
+    Ok(learners(params, kinds, seed, now)?
+        .into_iter()
+        .map(|(learner, time_s)| (learner.outcome(), time_s))
+        .collect())
+}
+
+fn learners(
+    params: &CargoExperimentParams,
+    kinds: &[PolicyKind],
+    seed: u64,
+    now: &dyn Fn() -> f64,
+) -> Result<Vec<(Learner<CargoTask>, f64)>, PolicyError> {
+    let policies = kinds.iter().map(|&k| params.policy(k)).collect();
+    let group = LearnerGroup::new(params.task()?, policies, params.learn.clone(), seed)?;
+    Ok(group.run(now))
+}
+
 /// Plans one trajectory with `kind` and `theta` from `start`.
 pub fn plan(
     params: &CargoExperimentParams,
@@ -181,9 +208,29 @@ pub fn trial(
     seed: u64,
     now: &dyn Fn() -> f64,
 ) -> Result<TrialRecord, PolicyError> {
-    let mut run = TrialRun::new(params, kind, seed, table3_rule(params))?;
-    run.run(now)?;
-    Ok(run.finish().0)
+    let mut records = trials(params, &[kind], seed, now)?;
+    Ok(records.remove(0))
+}
+
+/// Table 3's trial `seed` for every policy of `kinds`, learned together
+/// ([`learn_together`]), then planned one by one: each record is
+/// [`trial`]'s but for the clock.
+pub fn trials(
+    params: &CargoExperimentParams,
+    kinds: &[PolicyKind],
+    seed: u64,
+    now: &dyn Fn() -> f64,
+) -> Result<Vec<TrialRecord>, PolicyError> {
+    learners(params, kinds, seed, now)?
+        .into_iter()
+        .zip(kinds)
+        .map(|((learner, time_s), &kind)| {
+            let mut run = TrialRun::learned(params, kind, seed, learner, table3_rule(params));
+            run.run.learning_time_s = time_s;
+            run.run(now)?;
+            Ok(run.finish().0)
+        })
+        .collect()
 }
 
 /// Table 3's rule for planning a learned theta: when viable, or on request
@@ -218,14 +265,25 @@ impl TrialRun {
         rule: PlanRule,
     ) -> Result<Self, PolicyError> {
         let learner = params.learner(kind, seed)?;
+        Ok(Self::learned(params, kind, seed, learner, rule))
+    }
+
+    /// The trial with `learner` (learning or already learned) in place of a new one.
+    fn learned(
+        params: &CargoExperimentParams,
+        kind: PolicyKind,
+        seed: u64,
+        learner: Learner<CargoTask>,
+        rule: PlanRule,
+    ) -> Self {
         let start = params.start_state(seed);
         let start_m = [start[0], start[1], start[2]];
-        Ok(Self {
+        Self {
             kind,
             seed,
             start_m,
             run: LearnThenPlan::new(learner, rule, start, params.rollout.clone(), seed),
-        })
+        }
     }
 
     /// The learning run and the planning under way.

@@ -203,6 +203,12 @@ impl PolicyKind {
     pub fn is_axial(self) -> bool {
         Self::AXIAL.contains(&self)
     }
+
+    /// Whether a decision draws random numbers (only HOO's descent does):
+    /// the others choose from their samples of Q alone.
+    pub fn draws_random_numbers(self) -> bool {
+        self == Self::Hoo
+    }
 }
 
 impl fmt::Display for PolicyKind {

@@ -485,26 +485,24 @@ fn stat_json(s: cargo::Stat) -> serde_json::Value {
     json!({"mean": s.mean, "sd": s.sd})
 }
 
-/// `trial(kind, seed)` for every policy and the seeds `seed..seed + trials`,
-/// all in one parallel pool (no thread idles between policies); the
-/// results per policy, in seed order.
+/// `trial_set(seed)`, one result per policy of `kinds` in their order, for
+/// the seeds `seed..seed + trials`, all in one parallel pool; the results
+/// per policy, in seed order.
 fn trials_per_policy<R: Send>(
     kinds: &[PolicyKind],
     trials: u64,
     seed: u64,
-    trial: impl Fn(PolicyKind, u64) -> Result<R, PolicyError> + Sync,
+    trial_set: impl Fn(u64) -> Result<Vec<R>, PolicyError> + Sync,
 ) -> Result<Vec<Vec<R>>, PolicyError> {
-    let jobs: Vec<(usize, u64)> = (0..kinds.len())
-        .flat_map(|k| (0..trials).map(move |i| (k, i)))
-        .collect();
-    let results: Vec<R> = jobs
+    let sets: Vec<Vec<R>> = (0..trials)
         .into_par_iter()
-        .map(|(k, i)| trial(kinds[k], seed + i))
+        .map(|i| trial_set(seed + i))
         .collect::<Result<_, _>>()?;
     let mut per_policy: Vec<Vec<R>> = kinds.iter().map(|_| Vec::new()).collect();
-    let mut results = results.into_iter();
-    for out in &mut per_policy {
-        out.extend(results.by_ref().take(trials as usize));
+    for set in sets {
+        for (out, r) in per_policy.iter_mut().zip(set) {
+            out.push(r);
+        }
     }
     Ok(per_policy)
 }
@@ -515,9 +513,9 @@ pub fn table3(args: Table3Args) -> Result<(), CliError> {
     let bar = progress(args.runs.trials * kinds.len() as u64, "table3");
     let origin = Instant::now();
     let now = || origin.elapsed().as_secs_f64();
-    let records = trials_per_policy(&kinds, args.runs.trials, args.runs.seed, |kind, seed| {
-        let r = cargo::trial(&params, kind, seed, &now);
-        bar.inc(1);
+    let records = trials_per_policy(&kinds, args.runs.trials, args.runs.seed, |seed| {
+        let r = cargo::trials(&params, &kinds, seed, &now);
+        bar.inc(kinds.len() as u64);
         r
     })?;
     let rows: Vec<_> = kinds
@@ -607,10 +605,11 @@ pub fn fig5(args: Fig5Args) -> Result<(), CliError> {
     let kinds = args.runs.kinds()?;
     let params = args.cargo.resolve()?;
     let bar = progress(args.runs.trials * kinds.len() as u64, "fig5");
-    let runs = trials_per_policy(&kinds, args.runs.trials, args.runs.seed, |kind, seed| {
-        let t0 = Instant::now();
-        let r = cargo::learn(&params, kind, seed).map(|o| (o, t0.elapsed().as_secs_f64()));
-        bar.inc(1);
+    let origin = Instant::now();
+    let now = || origin.elapsed().as_secs_f64();
+    let runs = trials_per_policy(&kinds, args.runs.trials, args.runs.seed, |seed| {
+        let r = cargo::learn_together(&params, &kinds, seed, &now);
+        bar.inc(kinds.len() as u64);
         r
     })?;
     let rows: Vec<_> = kinds

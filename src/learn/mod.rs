@@ -26,6 +26,10 @@ use nalgebra::{DMatrix, DVector};
 use rand::rngs::StdRng;
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
+use std::sync::Arc;
+
+mod group;
+pub use group::LearnerGroup;
 
 /// How line 12 fits theta.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Default)]
@@ -219,7 +223,8 @@ pub struct Learner<T: Task> {
     plan: DecisionPlan,
     params: LearnParams,
     rng: StdRng,
-    states: StateSet<<T::System as ControlAffine>::Prepared>,
+    /// The current state set, shared with the other members of a [`LearnerGroup`].
+    states: Arc<StateSet<<T::System as ControlAffine>::Prepared>>,
     theta: Vec<f64>,
     first_norm: f64,
     iteration: usize,
@@ -253,10 +258,41 @@ impl<T: Task> Learner<T> {
         validate_task(&task, &policy)?;
         params.validate(task.basis().dim())?;
         let mut rng = StdRng::seed_from_u64(seed);
-        let states = draw_states(&task, &params, &mut rng)?;
+        let states = Arc::new(draw_states(&task, &params, &mut rng)?);
+        Ok(Self::at_zero(task, policy, params, rng, states, seed))
+    }
+
+    /// A learner at theta = 0 with this one's task, settings and state set
+    /// but another policy: a member of a [`LearnerGroup`]. Its own generator
+    /// is not drawn from (the group draws every state set from its first
+    /// member's), so it is made only before the first iteration.
+    fn with_policy(&self, policy: Policy, seed: u64) -> Result<Self, PolicyError> {
+        debug_assert_eq!(self.iteration, 0, "members join before the first iteration");
+        validate_task(&self.task, &policy)?;
+        let rng = StdRng::seed_from_u64(seed);
+        let states = Arc::clone(&self.states);
+        Ok(Self::at_zero(
+            self.task.clone(),
+            policy,
+            self.params.clone(),
+            rng,
+            states,
+            seed,
+        ))
+    }
+
+    /// Line 1: theta = 0, with the first state set drawn.
+    fn at_zero(
+        task: T,
+        policy: Policy,
+        params: LearnParams,
+        rng: StdRng,
+        states: Arc<StateSet<<T::System as ControlAffine>::Prepared>>,
+        seed: u64,
+    ) -> Self {
         let d_g = task.basis().dim();
         let plan = policy.plan(task.system().input_bounds());
-        Ok(Self {
+        Self {
             task,
             plan,
             params,
@@ -273,7 +309,7 @@ impl<T: Task> Learner<T> {
             partial: None,
             noise: NoiseModel::none(),
             noise_rng: StdRng::seed_from_u64(seed),
-        })
+        }
     }
 
     /// Learns with noisy transitions: `noise`'s process noise on every
@@ -358,19 +394,16 @@ impl<T: Task> Learner<T> {
         let mut partial = match self.partial.take() {
             Some(partial) => partial,
             None => {
-                if self.params.resample_states && self.iteration > 0 {
+                if self.needs_fresh_states() {
                     match draw_states(&self.task, &self.params, &mut self.rng) {
-                        Ok(states) => self.states = states,
+                        Ok(states) => self.states = Arc::new(states),
                         Err(e) => {
                             self.status = LearnStatus::Diverged(e.0);
                             return None;
                         }
                     }
                 }
-                PartialIteration {
-                    targets: DVector::zeros(self.states.prepared.len()),
-                    done: 0,
-                }
+                self.fresh_iteration()
             }
         };
         let system = self.task.system();
@@ -396,6 +429,22 @@ impl<T: Task> Learner<T> {
             return None;
         }
         Some(self.complete_iteration(partial.targets))
+    }
+
+    /// Whether the next iteration starts by drawing a new state set (line 5).
+    fn needs_fresh_states(&self) -> bool {
+        !self.is_finished()
+            && self.partial.is_none()
+            && self.params.resample_states
+            && self.iteration > 0
+    }
+
+    /// An iteration on the current state set with no state done yet.
+    fn fresh_iteration(&self) -> PartialIteration {
+        PartialIteration {
+            targets: DVector::zeros(self.states.prepared.len()),
+            done: 0,
+        }
     }
 
     /// The share of the current iteration's states done, in `[0, 1)`.
