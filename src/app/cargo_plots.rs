@@ -6,10 +6,9 @@
 //! cap) is named under them.
 
 use super::cargo_runs::CargoRuns;
-use super::decimate;
 use super::palette::policy_color;
 use crate::policy::PolicyKind;
-use crate::system::cargo::{INPUT_DIM, POSITION, SWING};
+use crate::task::Task;
 use egui_plot::{Legend, Line, LineStyle, Plot, PlotPoints, VLine};
 
 /// The line styles of the components x, y, z (or psi, phi).
@@ -35,6 +34,15 @@ impl Quantity {
             Self::Position => "(a) position p (m): x solid, y dashed, z dotted",
             Self::Input => "input u (m/s²): x solid, y dashed, z dotted",
             Self::Swing => "(b) load swing (°): ψ solid, φ dashed",
+        }
+    }
+
+    /// Its first series of [`super::run_curves::SERIES`].
+    fn first_series(self) -> usize {
+        match self {
+            Self::Position => 0,
+            Self::Input => 3,
+            Self::Swing => 6,
         }
     }
 
@@ -92,6 +100,15 @@ fn quantity_plot_ui(
     opening: Opening,
 ) {
     let weak = ui.visuals().weak_text_color();
+    let mut curves: Vec<_> = runs
+        .runs
+        .iter()
+        .filter_map(|run| Some((run.kind, run.curves(runs.task.system())?)))
+        .collect();
+    let thinned: Vec<_> = curves
+        .iter_mut()
+        .map(|(kind, curves)| (*kind, curves.thinned(size.x)))
+        .collect();
     ui.vertical(|ui| {
         ui.set_width(size.x);
         ui.small(q.title());
@@ -109,32 +126,14 @@ fn quantity_plot_ui(
             .legend(Legend::default().position(egui_plot::Corner::RightTop))
             .x_axis_label("t (s)")
             .show(ui, |plot| {
-                for run in &runs.runs {
-                    let Some(trajectory) = run.trajectory() else {
-                        continue;
-                    };
-                    let colour = policy_color(run.kind);
-                    for (k, _) in q.components().iter().enumerate() {
-                        let points: Vec<[f64; 2]> = trajectory
-                            .rows
-                            .iter()
-                            .filter_map(|r| {
-                                let y = match q {
-                                    Quantity::Position => r.x[POSITION.start + k],
-                                    Quantity::Input => r.u.as_ref()?[k.min(INPUT_DIM - 1)],
-                                    Quantity::Swing => r.x[SWING.start + k].to_degrees(),
-                                };
-                                Some([r.t_s, y])
-                            })
-                            .collect();
+                for (kind, series) in &thinned {
+                    for k in 0..q.components().len() {
+                        let points = PlotPoints::Borrowed(series[q.first_series() + k]);
                         plot.line(
-                            Line::new(
-                                run.kind.label(),
-                                PlotPoints::from(decimate::for_width(points, size.x)),
-                            )
-                            .color(colour)
-                            .style(component_style(k))
-                            .width(1.5),
+                            Line::new(kind.label(), points)
+                                .color(policy_color(*kind))
+                                .style(component_style(k))
+                                .width(1.5),
                         );
                     }
                 }

@@ -7,11 +7,12 @@
 //! 3's metrics). Only the per-frame scheduling and the clock are the UI's.
 
 use super::learned_theta::LearnedTheta;
+use super::run_curves::RunCurves;
 use super::timed_learner::TimedLearner;
 use crate::experiment::cargo::CargoExperimentParams;
 use crate::learn::{LearnStatus, Learner};
 use crate::policy::{Policy, PolicyKind};
-use crate::system::cargo::{CargoParams, STATE_DIM};
+use crate::system::cargo::{CargoParams, CargoSystem, STATE_DIM};
 use crate::system::cargo_plant::{CargoDisturbance, CargoPlant};
 use crate::system::noise::NoiseModel;
 use crate::system::plant::Plant;
@@ -20,6 +21,7 @@ use crate::task::cargo::{CargoMetrics, CargoTask};
 use crate::task::rollout::{Rollout, Trajectory};
 use crate::task::Task;
 use serde::{Deserialize, Serialize};
+use std::cell::{RefCell, RefMut};
 use web_time::{Duration, Instant};
 
 /// Beyond the paper: the noise and plant the panel's plans fly under, set
@@ -165,6 +167,8 @@ pub struct PlanRun {
     pub plan_s: f64,
     /// Which learning job's theta it waits for (`None`: theta given).
     learn_index: Option<usize>,
+    /// What is drawn of its rows, derived once per row.
+    curves: RefCell<RunCurves>,
 }
 
 impl PlanRun {
@@ -175,6 +179,15 @@ impl PlanRun {
             PlanState::Done { trajectory, .. } => Some(trajectory),
             _ => None,
         }
+    }
+
+    /// The trail and Fig. 6 series of the trajectory so far, brought up to
+    /// its rows; `None` without a trajectory.
+    pub fn curves(&self, system: &CargoSystem) -> Option<RefMut<'_, RunCurves>> {
+        let trajectory = self.trajectory()?;
+        let mut curves = self.curves.borrow_mut();
+        curves.update(system, &trajectory.rows);
+        Some(curves)
     }
 }
 
@@ -245,6 +258,7 @@ impl CargoRuns {
                     },
                     plan_s: 0.0,
                     learn_index: None,
+                    curves: RefCell::default(),
                 },
                 ThetaPlan::LearnEach { seed } => {
                     let learn_with = if kind.is_axial() { kind } else { BORROWED_FROM };
@@ -285,6 +299,7 @@ impl CargoRuns {
                         state: PlanState::Waiting,
                         plan_s: 0.0,
                         learn_index: Some(index),
+                        curves: RefCell::default(),
                     }
                 }
             };
@@ -366,6 +381,7 @@ impl CargoRuns {
                 Err(reason) => PlanState::Refused(reason),
             };
             self.runs[i].state = state;
+            self.runs[i].curves.get_mut().clear();
         }
         Ok(())
     }

@@ -9,7 +9,6 @@
 use super::cargo_runs::CargoRuns;
 use super::palette::policy_color;
 use super::scene3d::{ground_grid_ui, line_3d, polyline_3d, OrbitCamera, Projector};
-use crate::system::cargo::{CargoSystem, POSITION};
 use crate::task::rollout::{RolloutEnd, Trajectory};
 use crate::task::Task;
 use egui::{Color32, Painter, Stroke};
@@ -22,21 +21,6 @@ pub fn row_at(trajectory: &Trajectory, t_s: f64) -> usize {
         .partition_point(|r| r.t_s <= t_s + 1e-9)
         .saturating_sub(1)
         .min(last)
-}
-
-fn position(x: &[f64]) -> [f64; 3] {
-    [
-        x[POSITION.start],
-        x[POSITION.start + 1],
-        x[POSITION.start + 2],
-    ]
-}
-
-/// The load's world position in state `x`.
-fn load_position(system: &CargoSystem, x: &[f64]) -> [f64; 3] {
-    let p = position(x);
-    let r = system.load_offset_m(x);
-    [p[0] + r[0], p[1] + r[1], p[2] + r[2]]
 }
 
 /// The quadrotor: four arms and rotors, drawn level (the model moves the
@@ -103,34 +87,32 @@ pub fn cargo_scene_ui(
     let Some(runs) = runs else { return };
     let system = runs.task.system();
     for (index, run) in runs.runs.iter().enumerate() {
-        let Some(trajectory) = run.trajectory() else {
+        let (Some(trajectory), Some(curves)) = (run.trajectory(), run.curves(system)) else {
             continue;
         };
         let colour = policy_color(run.kind);
         let now = row_at(trajectory, t_s);
-        let rows = &trajectory.rows[..=now];
+        let (vehicle, load) = (&curves.vehicle_m, &curves.load_m);
         // The whole plan faintly, the part flown so far strongly.
         polyline_3d(
             painter,
             &proj,
-            trajectory.rows.iter().map(|r| position(&r.x)),
+            vehicle.iter().copied(),
             Stroke::new(1.0, colour.gamma_multiply(0.35)),
         );
         polyline_3d(
             painter,
             &proj,
-            rows.iter().map(|r| position(&r.x)),
+            vehicle[..=now].iter().copied(),
             Stroke::new(2.0, colour),
         );
         polyline_3d(
             painter,
             &proj,
-            rows.iter().map(|r| load_position(system, &r.x)),
+            load[..=now].iter().copied(),
             Stroke::new(1.0, colour.gamma_multiply(0.7)),
         );
-        let x = &trajectory.rows[now].x;
-        let p = position(x);
-        let load = load_position(system, x);
+        let (p, load) = (vehicle[now], load[now]);
         // A drop line to the ground, for depth.
         line_3d(painter, &proj, p, [p[0], p[1], 0.0], Stroke::new(1.0, grid));
         line_3d(painter, &proj, p, load, Stroke::new(1.5, text));

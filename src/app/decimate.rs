@@ -33,8 +33,12 @@ pub fn min_max(points: Vec<[f64; 2]>, max_points: usize) -> Vec<[f64; 2]> {
 
 /// [`min_max`] for a plot `width_px` wide.
 pub fn for_width(points: Vec<[f64; 2]>, width_px: f32) -> Vec<[f64; 2]> {
-    let max_points = (POINTS_PER_PIXEL * width_px.max(1.0)).min(1e6) as usize;
-    min_max(points, max_points)
+    min_max(points, max_points(width_px))
+}
+
+/// The points [`for_width`] keeps at most for a plot `width_px` wide.
+pub fn max_points(width_px: f32) -> usize {
+    (POINTS_PER_PIXEL * width_px.max(1.0)).min(1e6) as usize
 }
 
 #[cfg(test)]

@@ -86,6 +86,7 @@ mod reproduce_panel;
 mod robustness_job;
 mod robustness_panel;
 pub mod route;
+mod run_curves;
 mod scaling;
 pub mod scene3d;
 mod shell;
