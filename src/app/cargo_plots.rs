@@ -83,40 +83,42 @@ fn opening_span_s(runs: &[(PolicyKind, f64, bool)]) -> (Option<f64>, Option<Stri
     (span_s, note)
 }
 
-/// How the plots open: `span` (see [`opening_span_s`]), and whether it
-/// changed since the last frame (then the plots are reset to it).
-#[derive(Clone, Copy)]
-struct Opening {
-    span_s: Option<f64>,
-    changed: bool,
-}
-
+/// One Fig. 6 plot, `size` big, opening on `span_s` (see
+/// [`opening_span_s`]) and reset to it when that changed since it was last
+/// drawn. Scrolled out of view, it only takes its space.
 fn quantity_plot_ui(
     ui: &mut egui::Ui,
     runs: &CargoRuns,
     q: Quantity,
     t_s: f64,
     size: egui::Vec2,
-    opening: Opening,
+    span_s: Option<f64>,
 ) {
     let weak = ui.visuals().weak_text_color();
-    let mut curves: Vec<_> = runs
-        .runs
-        .iter()
-        .filter_map(|run| Some((run.kind, run.curves(runs.task.system())?)))
-        .collect();
-    let thinned: Vec<_> = curves
-        .iter_mut()
-        .map(|(kind, curves)| (*kind, curves.thinned(size.x)))
-        .collect();
     ui.vertical(|ui| {
         ui.set_width(size.x);
         ui.small(q.title());
+        if !ui.is_rect_visible(egui::Rect::from_min_size(ui.cursor().min, size)) {
+            ui.allocate_exact_size(size, egui::Sense::hover());
+            return;
+        }
+        let opened_on = egui::Id::unique(("fig6 opening span", q.first_series()));
+        let changed = ui.data(|d| d.get_temp::<Option<f64>>(opened_on)) != Some(span_s);
+        ui.data_mut(|d| d.insert_temp(opened_on, span_s));
+        let mut curves: Vec<_> = runs
+            .runs
+            .iter()
+            .filter_map(|run| Some((run.kind, run.curves(runs.task.system())?)))
+            .collect();
+        let thinned: Vec<_> = curves
+            .iter_mut()
+            .map(|(kind, curves)| (*kind, curves.thinned(size.x)))
+            .collect();
         let mut plot = Plot::new(format!("fig6 {}", q.title()));
-        if let Some(span_s) = opening.span_s {
+        if let Some(span_s) = span_s {
             plot = plot.default_x_bounds(0.0, span_s.max(0.1));
         }
-        if opening.changed {
+        if changed {
             plot = plot.reset();
         }
         plot.width(size.x)
@@ -155,22 +157,18 @@ pub fn fig6_ui(ui: &mut egui::Ui, runs: &CargoRuns, t_s: f64, height: f32) {
         })
         .collect();
     let (span_s, note) = opening_span_s(&shown);
-    let memory = egui::Id::unique("fig6 opening span");
-    let changed = ui.data(|d| d.get_temp::<Option<f64>>(memory)) != Some(span_s);
-    ui.data_mut(|d| d.insert_temp(memory, span_s));
-    let opening = Opening { span_s, changed };
     let spacing = ui.spacing().item_spacing.x;
     let width = ui.available_width();
     if width >= 900.0 {
         let w = (width - 2.0 * spacing) / 3.0 - 2.0;
         ui.horizontal(|ui| {
             for q in all {
-                quantity_plot_ui(ui, runs, q, t_s, egui::vec2(w, height), opening);
+                quantity_plot_ui(ui, runs, q, t_s, egui::vec2(w, height), span_s);
             }
         });
     } else {
         for q in all {
-            quantity_plot_ui(ui, runs, q, t_s, egui::vec2(width, height), opening);
+            quantity_plot_ui(ui, runs, q, t_s, egui::vec2(width, height), span_s);
         }
     }
     if let Some(note) = note {

@@ -525,12 +525,16 @@ impl CargoRuns {
             run.plan_s += t0.elapsed().as_secs_f64();
         }
         if rollout.is_finished() {
-            let trajectory = rollout.trajectory().clone();
-            let metrics = CargoMetrics::of(&trajectory);
-            run.state = PlanState::Done {
-                trajectory,
-                metrics,
-            };
+            if let PlanState::Planning(rollout) =
+                std::mem::replace(&mut run.state, PlanState::Waiting)
+            {
+                let trajectory = rollout.into_trajectory();
+                let metrics = CargoMetrics::of(&trajectory);
+                run.state = PlanState::Done {
+                    trajectory,
+                    metrics,
+                };
+            }
         }
         true
     }

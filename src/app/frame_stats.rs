@@ -21,14 +21,14 @@ pub const FRAME_LOGIC_GOAL_S: f64 = 4e-3;
 
 /// The most a panel's long work (learning, planning, a figure's grid) may
 /// take in one frame: where the UI is quick.
-pub const MAX_WORK_BUDGET: Duration = Duration::from_millis(3);
+pub const MAX_WORK_BUDGET: Duration = Duration::from_micros(2500);
 
 /// The least: a part of the work always runs, however slow the UI.
 pub const MIN_WORK_BUDGET: Duration = Duration::from_micros(500);
 
 /// Head room, in s: for the last chunk of work, which may run past the
 /// budget, and for a UI slower than any of the last [`UI_WINDOW`] frames.
-pub const HEAD_ROOM_S: f64 = 1e-3;
+pub const HEAD_ROOM_S: f64 = 1.5e-3;
 
 /// Frames whose UI time sets the next frame's work budget.
 pub const UI_WINDOW: usize = 16;
@@ -201,7 +201,7 @@ mod tests {
     fn the_work_budget_is_what_the_goal_leaves_after_the_slowest_recent_ui() {
         let mut stats = FrameStats::default();
         assert_eq!(stats.work_budget(), MAX_WORK_BUDGET);
-        // Frames of work alone, no UI: the most, 4 - 1 = 3 ms.
+        // Frames of work alone, no UI: the most, 4 - 1.5 = 2.5 ms.
         let work_only = FrameTime {
             total_s: 2e-3,
             logic_s: 2e-3,
@@ -210,7 +210,7 @@ mod tests {
             stats.record(work_only, k as f64 * 0.01);
         }
         assert_eq!(stats.work_budget(), MAX_WORK_BUDGET);
-        // One 1.5 ms UI among them: 4 - 1 - 1.5 = 1.5 ms.
+        // One 1.5 ms UI among them: 4 - 1.5 - 1.5 = 1 ms.
         stats.record(
             FrameTime {
                 total_s: 3.5e-3,
@@ -219,14 +219,14 @@ mod tests {
             0.5,
         );
         let budget = stats.work_budget().as_secs_f64();
-        assert!((budget - 1.5e-3).abs() < 1e-9, "{budget}");
+        assert!((budget - 1e-3).abs() < 1e-9, "{budget}");
         // It counts until UI_WINDOW other frames have passed.
         for k in 0..UI_WINDOW - 1 {
             stats.record(frame_of(0.5e-3), 0.6 + k as f64 * 0.01);
         }
-        assert!((stats.work_budget().as_secs_f64() - 1.5e-3).abs() < 1e-9);
+        assert!((stats.work_budget().as_secs_f64() - 1e-3).abs() < 1e-9);
         stats.record(frame_of(0.5e-3), 0.9);
-        assert!((stats.work_budget().as_secs_f64() - 2.5e-3).abs() < 1e-9);
+        assert!((stats.work_budget().as_secs_f64() - 2e-3).abs() < 1e-9);
         // A UI slower than the goal: the least, never nothing.
         stats.record(frame_of(40e-3), 1.0);
         assert_eq!(stats.work_budget(), MIN_WORK_BUDGET);
