@@ -253,6 +253,17 @@ function main() {
         ];
       }),
     );
+    // The learning run less the same run on one state set: its 299 other draws of line 5.
+    const fastest = (timings, name) => timings.find((t) => t.name === name)?.fastest_ns;
+    const draws = (timings) =>
+      fastest(timings, "cargo_learning_run/convex_sum") - fastest(timings, "cargo_learning_run/convex_sum_one_set");
+    const [drawsNative, drawsWasm] = [draws(native.timings), draws(wasm.timings)];
+    if (drawsNative > 0 && drawsWasm > 0) {
+      p();
+      p("`cargo_learning_run/convex_sum_one_set` is the same 300 iterations on one state set, so the");
+      p(`difference is the other 299 draws of Algorithm 1's line 5 (random numbers, sin/cos, features): ${time(drawsNative)}`);
+      p(`natively, ${time(drawsWasm)} in wasm (${ratio(drawsWasm, drawsNative)}), against ${ratio(fastest(wasm.timings, "cargo_learning_run/convex_sum_one_set"), fastest(native.timings, "cargo_learning_run/convex_sum_one_set"))} for the rest of the run.`);
+    }
   }
 
   if (run.frame_logic) {

@@ -143,6 +143,15 @@ pub fn run_all(
     time("cargo_learning_run/convex_sum".into(), &mut || {
         black_box(cargo::learn(&params, PolicyKind::ConvexSum, 1).ok());
     });
+    // The same 300 iterations on one state set, drawn once: the difference
+    // is the 299 other draws (Algorithm 1's line 5).
+    let mut one_set = params.clone();
+    one_set.learn.resample_states = false;
+    one_set.learn.eps_relative = 0.0;
+    cargo::learn(&one_set, PolicyKind::ConvexSum, 1)?;
+    time("cargo_learning_run/convex_sum_one_set".into(), &mut || {
+        black_box(cargo::learn(&one_set, PolicyKind::ConvexSum, 1).ok());
+    });
     let fig3_params = Fig3Params::default();
     fig3_params.validate()?;
     time("fig3_grid".into(), &mut || {
