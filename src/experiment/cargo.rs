@@ -225,8 +225,8 @@ pub fn trials(
         .into_iter()
         .zip(kinds)
         .map(|((learner, time_s), &kind)| {
-            let mut run = TrialRun::learned(params, kind, seed, learner, table3_rule(params));
-            run.run.learning_time_s = time_s;
+            let mut run =
+                TrialRun::learned(params, kind, seed, (learner, time_s), table3_rule(params));
             run.run(now)?;
             Ok(run.finish().0)
         })
@@ -265,24 +265,27 @@ impl TrialRun {
         rule: PlanRule,
     ) -> Result<Self, PolicyError> {
         let learner = params.learner(kind, seed)?;
-        Ok(Self::learned(params, kind, seed, learner, rule))
+        Ok(Self::learned(params, kind, seed, (learner, 0.0), rule))
     }
 
-    /// The trial with `learner` (learning or already learned) in place of a new one.
+    /// The trial with `learner` (learning, or learned in `learning_time_s`
+    /// already) in place of a new one.
     fn learned(
         params: &CargoExperimentParams,
         kind: PolicyKind,
         seed: u64,
-        learner: Learner<CargoTask>,
+        (learner, learning_time_s): (Learner<CargoTask>, f64),
         rule: PlanRule,
     ) -> Self {
         let start = params.start_state(seed);
         let start_m = [start[0], start[1], start[2]];
+        let mut run = LearnThenPlan::new(learner, rule, start, params.rollout.clone(), seed);
+        run.learning_time_s = learning_time_s;
         Self {
             kind,
             seed,
             start_m,
-            run: LearnThenPlan::new(learner, rule, start, params.rollout.clone(), seed),
+            run,
         }
     }
 
