@@ -54,6 +54,16 @@ fn model_step(c: &mut Criterion) {
         |b| b.iter(|| timing::model_step_batch(&task, &prepared, &value, black_box(&inputs))),
     );
     group.finish();
+    // Discrete's grid from one state, answered at once
+    // (`timing::model_grid`): the cost of one of Discrete's or HOOT's samples.
+    let axes = timing::model_grid_axes(task.system().input_bounds());
+    let mut out = vec![0.0; timing::MODEL_GRID_POINTS.pow(3)];
+    let mut group = c.benchmark_group("cargo_model_grid");
+    group.throughput(Throughput::Elements(out.len() as u64));
+    group.bench_function(format!("discrete_{}^3", timing::MODEL_GRID_POINTS), |b| {
+        b.iter(|| timing::model_grid(&task, &prepared, &value, black_box(&axes), &mut out))
+    });
+    group.finish();
 }
 
 fn learning(c: &mut Criterion) {

@@ -253,6 +253,15 @@ pub struct BoundValue<'a> {
 }
 
 impl BoundValue<'_> {
+    /// The weights `w` when `V(x) = sum_k w_k x_k^2` over the leading
+    /// components alone (block features only, in order): a diagonal
+    /// `Lambda` (eq. 7). [`Self::value`] sums those terms in order, from
+    /// `k = 0`.
+    pub fn diagonal_weights(&self) -> Option<&[f64]> {
+        (self.dense_len > 0 && self.basis.general.is_empty())
+            .then(|| &self.weights[..self.dense_len])
+    }
+
     /// `V(x)`.
     #[inline]
     pub fn value(&self, x: &[f64]) -> f64 {

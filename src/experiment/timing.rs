@@ -92,6 +92,38 @@ pub fn model_step_batch(
     sum
 }
 
+/// Values per axis of [`model_grid`]'s grid: Discrete's (13 in the paper).
+pub const MODEL_GRID_POINTS: usize = 13;
+
+/// The axes of Discrete's grid over an input box, for [`model_grid`].
+pub fn model_grid_axes(bounds: &crate::policy::InputBox) -> [[f64; MODEL_GRID_POINTS]; 3] {
+    std::array::from_fn(|i| {
+        let (lower, upper) = (bounds.lower()[i], bounds.upper()[i]);
+        std::array::from_fn(|k| lower + (upper - lower) * k as f64 / (MODEL_GRID_POINTS - 1) as f64)
+    })
+}
+
+/// Q at every input of a `MODEL_GRID_POINTS^3` grid from one prepared state,
+/// as Discrete asks for it (the model's grid path,
+/// [`ControlAffine::diagonal_value_on_grid`]): its time over the grid's
+/// inputs is the cost of one of Discrete's or HOOT's samples. Returns the
+/// largest value.
+pub fn model_grid(
+    task: &crate::task::cargo::CargoTask,
+    prepared: &<crate::system::cargo::CargoSystem as ControlAffine>::Prepared,
+    value: &crate::value::BoundValue,
+    axes: &[[f64; MODEL_GRID_POINTS]; 3],
+    out: &mut [f64],
+) -> f64 {
+    let weights = value.diagonal_weights().unwrap_or(&[]);
+    let axes = [&axes[0][..], &axes[1][..], &axes[2][..]];
+    let answered = task
+        .system()
+        .diagonal_value_on_grid(prepared, weights, &axes, out);
+    assert!(answered, "the cargo model answers a grid");
+    out.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+}
+
 /// Times every case with `now` (seconds from any origin); `progress` gets
 /// each case's name before it runs.
 pub fn run_all(
@@ -127,6 +159,20 @@ pub fn run_all(
             black_box(&inputs),
         ));
     });
+    let axes = model_grid_axes(task.system().input_bounds());
+    let mut grid = vec![0.0; MODEL_GRID_POINTS.pow(3)];
+    time(
+        format!("cargo_model_grid_{MODEL_GRID_POINTS}^3"),
+        &mut || {
+            black_box(model_grid(
+                &task,
+                &prepared,
+                &value,
+                black_box(&axes),
+                &mut grid,
+            ));
+        },
+    );
     for kind in [PolicyKind::ConvexSum, PolicyKind::Discrete] {
         let policy = params.policy(kind);
         let mut rng = StdRng::seed_from_u64(0);

@@ -469,6 +469,72 @@ pub struct Decision {
     pub axes_without_maximum: usize,
 }
 
+/// What a policy may ask of `Q(x, .)` at one state (eq. 4): samples, one
+/// input at a time or a whole grid of inputs at once.
+pub trait QSamples {
+    /// `Q(x, u)`.
+    fn q(&mut self, u: &[f64]) -> f64;
+
+    /// `Q(x, u)` at every point of the grid `axes[0] x axes[1] x ...` (the
+    /// last axis varying fastest), written to `out`, whose length is the
+    /// product of the axes' lengths. Every point is one sample. This
+    /// default takes them one at a time with [`Self::q`]; a model that can
+    /// answer a grid from one state faster overrides it, with the same
+    /// values bit for bit.
+    fn q_grid(&mut self, axes: &[&[f64]], out: &mut [f64]) {
+        grid_one_at_a_time(self, axes, out);
+    }
+}
+
+/// [`QSamples::q_grid`] input by input, with [`QSamples::q`].
+pub fn grid_one_at_a_time(q: &mut (impl QSamples + ?Sized), axes: &[&[f64]], out: &mut [f64]) {
+    if out.is_empty() {
+        return;
+    }
+    let mut index = vec![0usize; axes.len()];
+    let mut u: Vec<f64> = axes.iter().map(|a| a[0]).collect();
+    for o in out.iter_mut() {
+        *o = q.q(&u);
+        // Odometer step: the last axis varies fastest.
+        for axis in (0..axes.len()).rev() {
+            index[axis] += 1;
+            if index[axis] < axes[axis].len() {
+                u[axis] = axes[axis][index[axis]];
+                break;
+            }
+            index[axis] = 0;
+            u[axis] = axes[axis][0];
+        }
+    }
+}
+
+/// A closure `u -> Q(x, u)` sampled one input at a time.
+pub struct OneAtATime<F>(pub F);
+
+impl<F: FnMut(&[f64]) -> f64> QSamples for OneAtATime<F> {
+    fn q(&mut self, u: &[f64]) -> f64 {
+        (self.0)(u)
+    }
+}
+
+/// Counts the samples a policy takes of `Q`.
+struct Counted<'a, S> {
+    q: &'a mut S,
+    samples: u64,
+}
+
+impl<S: QSamples> QSamples for Counted<'_, S> {
+    fn q(&mut self, u: &[f64]) -> f64 {
+        self.samples += 1;
+        self.q.q(u)
+    }
+
+    fn q_grid(&mut self, axes: &[&[f64]], out: &mut [f64]) {
+        self.samples += out.len() as u64;
+        self.q.q_grid(axes, out);
+    }
+}
+
 /// What a decision reports beside the input it wrote
 /// ([`DecisionPlan::decide_into`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -573,11 +639,18 @@ impl DecisionPlan {
         rng: &mut StdRng,
         u: &mut [f64],
     ) -> Sampled {
-        let mut samples = 0u64;
-        let mut counted = |u: &[f64]| {
-            samples += 1;
-            q(u)
-        };
+        self.decide_sampling(&mut OneAtATime(q), rng, u)
+    }
+
+    /// [`Self::decide_into`] from a sampler that may answer a whole grid at
+    /// once (the Discrete and HOOT grids ask for one).
+    pub fn decide_sampling(
+        &self,
+        q: &mut impl QSamples,
+        rng: &mut StdRng,
+        u: &mut [f64],
+    ) -> Sampled {
+        let mut counted = Counted { q, samples: 0 };
         let (p, bounds) = (&self.policy.params, &self.bounds);
         // A baseline's choice, copied into `u`.
         let written = |u: &mut [f64], (chosen, q): (Vec<f64>, f64)| {
@@ -585,9 +658,9 @@ impl DecisionPlan {
             (q, 0)
         };
         let (q_u, axes_without_maximum) = match &self.method {
-            Method::Manhattan(plan) => plan.manhattan(&mut counted, u),
-            Method::ConvexSum(plan) => plan.convex_sum(&mut counted, u),
-            Method::AxialSum(plan) => plan.axial_sum(&mut counted, u),
+            Method::Manhattan(plan) => plan.manhattan(&mut |u: &[f64]| counted.q(u), u),
+            Method::ConvexSum(plan) => plan.convex_sum(&mut |u: &[f64]| counted.q(u), u),
+            Method::AxialSum(plan) => plan.axial_sum(&mut |u: &[f64]| counted.q(u), u),
             Method::Discrete => written(u, grid::discrete(&mut counted, bounds, p.discrete_points)),
             Method::Hoot => written(
                 u,
@@ -597,12 +670,15 @@ impl DecisionPlan {
                 let budget = p
                     .samples_per_decision(PolicyKind::Hoo, bounds.dim())
                     .unwrap_or(MAX_SAMPLES_PER_DECISION);
-                written(u, hoo::hoo(&mut counted, bounds, budget, rng))
+                written(
+                    u,
+                    hoo::hoo(&mut |u: &[f64]| counted.q(u), bounds, budget, rng),
+                )
             }
         };
         Sampled {
             q: q_u,
-            samples,
+            samples: counted.samples,
             axes_without_maximum,
         }
     }

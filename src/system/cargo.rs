@@ -130,6 +130,10 @@ impl CargoPrepared {
     }
 }
 
+/// Inputs per piece of the last grid axis in
+/// [`CargoSystem::grid_values`] (its per-value terms live on the stack).
+const GRID_PIECE: usize = 32;
+
 impl CargoSystem {
     /// A model from validated constants.
     pub fn new(params: CargoParams) -> Result<Self, PolicyError> {
@@ -153,6 +157,76 @@ impl CargoSystem {
         dx[VELOCITY].copy_from_slice(&a[..INPUT_DIM]);
         dx[SWING].copy_from_slice(&x[SWING_RATE]);
         dx[SWING_RATE].copy_from_slice(&eta_dd);
+    }
+
+    /// [`ControlAffine::diagonal_value_on_grid`] for one swing rule. The
+    /// position and velocity of axis `a` depend on `u_a` alone, so they and
+    /// their terms of V are computed once per axis value; the swing's per
+    /// input. Every operation is [`ControlAffine::step_prepared`]'s and
+    /// [`crate::value::BoundValue::value`]'s, in their order.
+    fn grid_values<const SEMI_IMPLICIT: bool>(
+        &self,
+        p: &CargoPrepared,
+        w: &[f64; STATE_DIM],
+        [ux, uy, uz]: [&[f64]; 3],
+        out: &mut [f64],
+    ) {
+        let dt = self.params.dt_s;
+        let x = &p.x;
+        // Axis a's terms `w_p p'^2` and `w_v v'^2` under `u_a`.
+        let axis_terms = |a: usize, u: f64| {
+            let (p_a, v_a) = (POSITION.start + a, VELOCITY.start + a);
+            let position = x[p_a] + dt * x[v_a] + 0.5 * dt * dt * u;
+            let velocity = x[v_a] + dt * u;
+            (w[p_a] * position * position, w[v_a] * velocity * velocity)
+        };
+        let (psi, phi) = (SWING.start, SWING.start + 1);
+        let (psi_d, phi_d) = (SWING_RATE.start, SWING_RATE.start + 1);
+        for (piece_index, piece) in uz.chunks(GRID_PIECE).enumerate() {
+            // Per z value: its two terms and its part of eta_dd.
+            let mut z = [[0.0; 4]; GRID_PIECE];
+            for (t, &u) in z.iter_mut().zip(piece) {
+                let (position, velocity) = axis_terms(2, u);
+                *t = [position, velocity, p.b[0][2] * u, p.b[1][2] * u];
+            }
+            let z = &z[..piece.len()];
+            for (i, &u0) in ux.iter().enumerate() {
+                let (t0, t3) = axis_terms(0, u0);
+                for (j, &u1) in uy.iter().enumerate() {
+                    let (t1, t4) = axis_terms(1, u1);
+                    let t01 = t0 + t1;
+                    let b01 = [
+                        p.b[0][0] * u0 + p.b[0][1] * u1,
+                        p.b[1][0] * u0 + p.b[1][1] * u1,
+                    ];
+                    let row = (i * uy.len() + j) * uz.len() + piece_index * GRID_PIECE;
+                    for (o, t) in out[row..row + piece.len()].iter_mut().zip(z) {
+                        let eta_dd = [
+                            p.eta_dd_free[0] + (b01[0] + t[2]),
+                            p.eta_dd_free[1] + (b01[1] + t[3]),
+                        ];
+                        let rate = [x[psi_d] + dt * eta_dd[0], x[phi_d] + dt * eta_dd[1]];
+                        let swing = if SEMI_IMPLICIT {
+                            [x[psi] + dt * rate[0], x[phi] + dt * rate[1]]
+                        } else {
+                            [
+                                x[psi] + dt * x[psi_d] + 0.5 * dt * dt * eta_dd[0],
+                                x[phi] + dt * x[phi_d] + 0.5 * dt * dt * eta_dd[1],
+                            ]
+                        };
+                        *o = t01
+                            + t[0]
+                            + t3
+                            + t4
+                            + t[1]
+                            + w[psi] * swing[0] * swing[0]
+                            + w[phi] * swing[1] * swing[1]
+                            + w[psi_d] * rate[0] * rate[0]
+                            + w[phi_d] * rate[1] * rate[1];
+                    }
+                }
+            }
+        }
     }
 
     /// The load's position relative to the vehicle, `r(eta)`, in m.
@@ -216,6 +290,24 @@ impl ControlAffine for CargoSystem {
             eta_dd_free,
             b,
         }
+    }
+
+    fn diagonal_value_on_grid(
+        &self,
+        prepared: &CargoPrepared,
+        weights: &[f64],
+        axes: &[&[f64]],
+        out: &mut [f64],
+    ) -> bool {
+        let (Ok(w), &[ux, uy, uz]) = (<&[f64; STATE_DIM]>::try_from(weights), axes) else {
+            return false;
+        };
+        debug_assert_eq!(out.len(), ux.len() * uy.len() * uz.len());
+        match self.params.swing_step {
+            SwingStep::SemiImplicit => self.grid_values::<true>(prepared, w, [ux, uy, uz], out),
+            SwingStep::PrintedEq16 => self.grid_values::<false>(prepared, w, [ux, uy, uz], out),
+        }
+        true
     }
 
     #[inline]

@@ -44,6 +44,24 @@ pub trait ControlAffine: Clone + Send + Sync {
     /// `x_next = D(x, u)` from a state prepared by [`Self::prepare`].
     fn step_prepared(&self, prepared: &Self::Prepared, u: &[f64], x_next: &mut [f64]);
 
+    /// `V(x') = sum_k w_k x'_k^2` with `x' = D(x, u)`, the terms summed in
+    /// order from `k = 0`, for every input `u` of the grid `axes[0] x
+    /// axes[1] x ...` (the last axis varying fastest), written to `out`:
+    /// eq. (7)'s value of a diagonal `Lambda` over a grid of inputs from one
+    /// prepared state, as Discrete and HOOT ask for it. Returns `false`,
+    /// writing nothing, where the model has no such fast path; where it
+    /// returns `true`, each value equals the one from
+    /// [`Self::step_prepared`]'s `x'`, bit for bit.
+    fn diagonal_value_on_grid(
+        &self,
+        _prepared: &Self::Prepared,
+        _weights: &[f64],
+        _axes: &[&[f64]],
+        _out: &mut [f64],
+    ) -> bool {
+        false
+    }
+
     /// `x_next = D(x, u)`, eq. (1).
     fn step(&self, x: &[f64], u: &[f64], x_next: &mut [f64]) {
         let prepared = self.prepare(x);

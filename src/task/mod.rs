@@ -14,7 +14,9 @@ pub mod cargo;
 pub mod rendezvous;
 pub mod rollout;
 
-use crate::policy::{Decision, DecisionPlan, Policy, PolicyError, Sampled};
+use crate::policy::{
+    grid_one_at_a_time, Decision, DecisionPlan, Policy, PolicyError, QSamples, Sampled,
+};
 use crate::system::noise::NoiseModel;
 use crate::system::ControlAffine;
 use crate::value::{BoundValue, QuadraticBasis};
@@ -163,20 +165,18 @@ impl<'a, T: Task> Decider<'a, T> {
     pub fn decide_into(
         &mut self,
         prepared: &<T::System as ControlAffine>::Prepared,
-        mut noise: Option<(&NoiseModel, &mut StdRng)>,
+        noise: Option<(&NoiseModel, &mut StdRng)>,
         rng: &mut StdRng,
         u: &mut [f64],
     ) -> Sampled {
-        let system = self.task.system();
-        let (value, x_next) = (&self.value, &mut self.x_next);
-        let mut q = |u: &[f64]| {
-            system.step_prepared(prepared, u, x_next);
-            if let Some((model, noise_rng)) = noise.as_mut() {
-                model.perturb_process(noise_rng, x_next);
-            }
-            value.value(x_next)
+        let mut q = ModelQ {
+            system: self.task.system(),
+            prepared,
+            value: &self.value,
+            x_next: &mut self.x_next,
+            noise,
         };
-        self.plan.decide_into(&mut q, rng, u)
+        self.plan.decide_sampling(&mut q, rng, u)
     }
 
     /// [`Self::decide_into`] at a state the model has not prepared yet,
@@ -184,6 +184,43 @@ impl<'a, T: Task> Decider<'a, T> {
     pub fn decide_at(&mut self, x: &[f64], rng: &mut StdRng, u: &mut [f64]) -> Sampled {
         let prepared = self.task.system().prepare(x);
         self.decide_into(&prepared, None, rng, u)
+    }
+}
+
+/// `Q(x, u) = theta^T F(D(x, u))` at one prepared state (eq. 4 and 7), as
+/// a policy samples it.
+struct ModelQ<'d, 'a, S: ControlAffine> {
+    system: &'d S,
+    prepared: &'d S::Prepared,
+    value: &'d BoundValue<'a>,
+    x_next: &'d mut [f64],
+    noise: Option<(&'d NoiseModel, &'d mut StdRng)>,
+}
+
+impl<S: ControlAffine> QSamples for ModelQ<'_, '_, S> {
+    fn q(&mut self, u: &[f64]) -> f64 {
+        self.system.step_prepared(self.prepared, u, self.x_next);
+        if let Some((model, noise_rng)) = self.noise.as_mut() {
+            model.perturb_process(noise_rng, self.x_next);
+        }
+        self.value.value(self.x_next)
+    }
+
+    /// The model's own grid path where it has one and V is diagonal; on the
+    /// noisy model, or otherwise, input by input.
+    fn q_grid(&mut self, axes: &[&[f64]], out: &mut [f64]) {
+        let noiseless = self
+            .noise
+            .as_ref()
+            .is_none_or(|(model, _)| model.process_is_zero());
+        let answered = noiseless
+            && self.value.diagonal_weights().is_some_and(|w| {
+                self.system
+                    .diagonal_value_on_grid(self.prepared, w, axes, out)
+            });
+        if !answered {
+            grid_one_at_a_time(self, axes, out);
+        }
     }
 }
 
