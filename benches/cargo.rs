@@ -61,7 +61,10 @@ fn model_step(c: &mut Criterion) {
     let mut group = c.benchmark_group("cargo_model_grid");
     group.throughput(Throughput::Elements(out.len() as u64));
     group.bench_function(format!("discrete_{}^3", timing::MODEL_GRID_POINTS), |b| {
-        b.iter(|| timing::model_grid(&task, &prepared, &value, black_box(&axes), &mut out))
+        b.iter(|| {
+            timing::model_grid(&task, &prepared, &value, black_box(&axes), &mut out);
+            black_box(&out);
+        })
     });
     group.finish();
 }

@@ -144,18 +144,26 @@ function main() {
   const batch = 16;
   const stepBatch = get(`cargo_model_step/step_and_value_x${batch}`);
   const step = stepBatch === undefined ? undefined : stepBatch / batch;
+  const gridPoints = 13;
+  const gridBatch = get(`cargo_model_grid/discrete_${gridPoints}^3`);
+  const gridSample = gridBatch === undefined ? undefined : gridBatch / gridPoints ** 3;
+  // Discrete's and HOOT's samples are grids from one state, which the model answers at once.
+  const sampleCost = (key) => (key === "discrete" || key === "hoot" ? gridSample : step);
   p(`One sample of Q (a model step from a prepared state and theta^T F of the next state), ${batch} back to back`);
-  p(`as a decision takes them: ${time(step)} a sample.`);
+  p(`as a decision takes them: ${time(step)} a sample. Discrete and HOOT ask for a whole grid of inputs from one`);
+  p("state, which the cargo model answers at once, computing what depends on one input axis alone once per axis value");
+  p("(`ControlAffine::diagonal_value_on_grid`, the same values bit for bit, a proptest checks): " +
+    `${time(gridSample)} a sample over Discrete's ${gridPoints}^3 grid.`);
   p("A decision below prepares a new state and decides at a fixed theta (`task::Decider`, made once, as the");
   p("learner and the planner make it). Its physical limit is its samples times the time a sample; the rest is");
   p("the policy's own work.");
   p();
   const convexCargo = get("cargo_decision/convex_sum");
   table(
-    ["policy", "median", "samples", "limit (samples x step)", "median / limit", "vs Convex Sum"],
+    ["policy", "median", "samples", "limit (samples x a sample)", "median / limit", "vs Convex Sum"],
     POLICIES.slice(0, 5).map(([key, label, n]) => {
       const ns = get(`cargo_decision/${key}`);
-      const limit = n(3) * step;
+      const limit = n(3) * sampleCost(key);
       return [label, time(ns), n(3), time(limit), ratio(ns, limit), ratio(ns, convexCargo)];
     }),
   );
@@ -164,7 +172,8 @@ function main() {
   p("cost per decision, ours are the model samples.");
   p();
   const learnRun = get("cargo_learning_run/convex_sum_resampled_300");
-  const learnLimit = 300 * 1000 * (8 + 1) * step;
+  // Line 9's transition is the decision's last sample, Q at its choice: 8 samples a state.
+  const learnLimit = 300 * 1000 * 8 * step;
   table(
     ["learning run (Convex Sum, n_s = 1000)", "median", "limit (samples x step)", "median / limit"],
     [
@@ -182,17 +191,22 @@ function main() {
         time(get("cargo_table3_trial/axial_together"))],
     ],
   );
-  // Table 3 is learning, mostly: 100 trials x 300 iterations x n_s = 1000 states x (a decision's
-  // samples + the transition), each one sample of Q, spread over the cores.
+  // Table 3 is learning, mostly: 100 trials x 300 iterations x n_s = 1000 states x a decision's
+  // samples (line 9's transition among them), spread over the cores.
   const table3LimitS = (keys) => keys.reduce((sum, k) => {
-    const samples = POLICIES.find(([key]) => key === k)[2](3) + 1;
-    return sum + 100 * 300 * 1000 * samples * (step ?? NaN);
+    const samples = POLICIES.find(([key]) => key === k)[2](3);
+    return sum + 100 * 300 * 1000 * samples * (sampleCost(k) ?? NaN);
   }, 0) / 1e9 / (run.cpus || 1);
   const axialLimitS = table3LimitS(["manhattan", "axial_sum", "convex_sum"]);
   const baselinesLimitS = table3LimitS(["discrete", "hoot"]);
   p(`The physical limit of Table 3 (100 trials, learning only: samples x one sample, over ${run.cpus ?? "?"} cores):`);
   p(`${axialLimitS.toFixed(1)} s for the three axial policies, ${(baselinesLimitS / 60).toFixed(1)} min for Discrete and HOOT` +
     `${baselinesLimitS > 300 ? " (over the 5 min goal: no implementation of these policies can meet it here)" : ""}.`);
+  p();
+  if (run.table3_all_s !== undefined) {
+    p(`Table 3 with all five policies, Discrete and HOOT among them, 100 trials (\`${run.table3_all_command}\`): ` +
+      `${run.table3_all_s.toFixed(0)} s wall (${(run.table3_all_s / 60).toFixed(1)} min) on ${run.cpus} cores; goal <= 5 min: ${verdict(run.table3_all_s <= 300)}.`);
+  }
   p();
   if (run.table3_axial_s !== undefined) {
     p(`Table 3 for the three axial policies, 100 trials (\`${run.table3_axial_command}\`): ` +
@@ -201,13 +215,6 @@ function main() {
       `; goal <= 10 s: ${verdict(run.table3_axial_s <= 10)}.`);
     p();
   }
-  if (run.table3_baselines_s !== undefined) {
-    const per = run.table3_baselines_s / run.table3_baselines_trials;
-    p(`With Discrete and HOOT (\`${run.table3_baselines_command}\`): ${run.table3_baselines_s.toFixed(1)} s wall for ` +
-      `${run.table3_baselines_trials} trials, so about ${(per * 100 / 60).toFixed(0)} min for 100 (extrapolated); goal <= 5 min: ${verdict(per * 100 <= 300)}.`);
-    p();
-  }
-
   // Rendezvous.
   const rdv = [...c.keys()].filter((k) => k.startsWith("rendezvous_decision/"));
   if (rdv.length > 0) {

@@ -3,23 +3,17 @@
 # criterion benches (policies, cargo, rendezvous), the core timings natively
 # and in headless Chromium, the browser test's frame budget, Table 3's wall
 # time, then
-# `node scripts/benchmarks.mjs`. Takes about 10-15 minutes on 2 cores; run
-# it on a quiet machine. Options:
-#   --with-baselines   also time Table 3 with Discrete and HOOT (10 trials;
-#                      about an hour on 2 cores)
+# `node scripts/benchmarks.mjs`. Takes about 20 minutes on 2 cores; run
+# it on a quiet machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+if [ "$#" -gt 0 ]; then
+    echo "benchmarks.sh: takes no options, got $*" >&2
+    exit 2
+fi
 source .ci/tools.sh
 need_web_tools
 need_test_tools
-
-baselines=0
-for arg in "$@"; do
-    case "$arg" in
-        --with-baselines) baselines=1 ;;
-        *) echo "benchmarks.sh: unknown option $arg" >&2; exit 2 ;;
-    esac
-done
 
 mkdir -p target/bench
 load() { cut -d' ' -f1-3 /proc/loadavg; }
@@ -32,32 +26,32 @@ node tests/browser/bench.mjs dist
 node tests/browser/run.mjs dist
 
 cargo build --release --no-default-features --bin cafvi
-# wall_s CMD...: runs CMD (stdout to /dev/null) and prints its wall time in s.
+# wall_s OUT CMD...: runs CMD (stdout to the file OUT) and prints its wall time in s.
 wall_s() {
-    local start end
+    local start end out="$1"
+    shift
     start=$(date +%s.%N)
-    "$@" >/dev/null
+    "$@" >"$out"
     end=$(date +%s.%N)
     awk -v a="$start" -v b="$end" 'BEGIN { printf "%.3f\n", b - a }' 
 }
 axial_cmd="cafvi table3 --trials 100 --seed 0 --policies manhattan,axial-sum,convex-sum --json"
 # Three runs, as this machine's speed wanders by 10 % from run to run; the median is judged.
 axial_runs=()
-for _ in 1 2 3; do axial_runs+=("$(wall_s target/release/$axial_cmd)"); done
+for _ in 1 2 3; do axial_runs+=("$(wall_s /dev/null target/release/$axial_cmd)"); done
 axial_s=$(printf '%s\n' "${axial_runs[@]}" | sort -g | sed -n 2p)
 axial_list=$(IFS=,; echo "${axial_runs[*]}")
-extra=""
-if [ "$baselines" = 1 ]; then
-    base_cmd="cafvi table3 --trials 10 --seed 0 --policies discrete,hoot --json"
-    base_s=$(wall_s target/release/$base_cmd)
-    extra=",\"table3_baselines_s\":$base_s,\"table3_baselines_trials\":10,\"table3_baselines_command\":\"$base_cmd\""
-fi
+# Table 3 with the baselines: once (about 4 minutes); its rows and times are
+# kept for REPRODUCTION.md.
+all_cmd="cafvi table3 --trials 100 --seed 0 --policies manhattan,axial-sum,convex-sum,discrete,hoot --json"
+all_s=$(wall_s target/bench/table3_all.json target/release/$all_cmd)
 
 cat > target/bench/run.json <<JSON
 {"cpus":$(nproc),"cpu_model":"$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)",
  "rustc":"$(rustc --version)","date":"$(date -u +%Y-%m-%d)",
  "load_before":"$load_before","load_after":"$(load)",
  "frame_logic":$(cat target/browser/frame_logic.json),
- "table3_axial_s":$axial_s,"table3_axial_runs_s":[$axial_list],"table3_axial_command":"$axial_cmd"$extra}
+ "table3_axial_s":$axial_s,"table3_axial_runs_s":[$axial_list],"table3_axial_command":"$axial_cmd",
+ "table3_all_s":$all_s,"table3_all_command":"$all_cmd"}
 JSON
 node scripts/benchmarks.mjs

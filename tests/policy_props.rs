@@ -166,6 +166,20 @@ proptest! {
     /// A decision draws from the generator only where its policy says it
     /// does, which lets learners with one seed share their state sets
     /// (`LearnerGroup`).
+    /// A decision's `q` is Q sampled at the input it chose, bit for bit:
+    /// the learner takes it for line 9's transition.
+    #[test]
+    fn every_policy_reports_q_at_its_choice(case in case(3, false), seed in 0u64..100) {
+        for kind in PolicyKind::ALL {
+            let d = Policy::new(kind).decide(
+                &mut |u| case.q.value(u),
+                &case.bounds,
+                &mut StdRng::seed_from_u64(seed),
+            );
+            prop_assert_eq!(d.q.to_bits(), case.q.value(&d.u).to_bits(), "{}", kind);
+        }
+    }
+
     #[test]
     fn only_the_policies_that_say_so_draw_random_numbers(case in case(3, false)) {
         for kind in PolicyKind::ALL {

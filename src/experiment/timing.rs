@@ -106,22 +106,21 @@ pub fn model_grid_axes(bounds: &crate::policy::InputBox) -> [[f64; MODEL_GRID_PO
 /// Q at every input of a `MODEL_GRID_POINTS^3` grid from one prepared state,
 /// as Discrete asks for it (the model's grid path,
 /// [`ControlAffine::diagonal_value_on_grid`]): its time over the grid's
-/// inputs is the cost of one of Discrete's or HOOT's samples. Returns the
-/// largest value.
+/// inputs is the cost of one of Discrete's or HOOT's samples. The values
+/// are written to `out`.
 pub fn model_grid(
     task: &crate::task::cargo::CargoTask,
     prepared: &<crate::system::cargo::CargoSystem as ControlAffine>::Prepared,
     value: &crate::value::BoundValue,
     axes: &[[f64; MODEL_GRID_POINTS]; 3],
     out: &mut [f64],
-) -> f64 {
+) {
     let weights = value.diagonal_weights().unwrap_or(&[]);
     let axes = [&axes[0][..], &axes[1][..], &axes[2][..]];
     let answered = task
         .system()
         .diagonal_value_on_grid(prepared, weights, &axes, out);
     assert!(answered, "the cargo model answers a grid");
-    out.iter().copied().fold(f64::NEG_INFINITY, f64::max)
 }
 
 /// Times every case with `now` (seconds from any origin); `progress` gets
@@ -164,13 +163,8 @@ pub fn run_all(
     time(
         format!("cargo_model_grid_{MODEL_GRID_POINTS}^3"),
         &mut || {
-            black_box(model_grid(
-                &task,
-                &prepared,
-                &value,
-                black_box(&axes),
-                &mut grid,
-            ));
+            model_grid(&task, &prepared, &value, black_box(&axes), &mut grid);
+            black_box(&grid);
         },
     );
     for kind in [PolicyKind::ConvexSum, PolicyKind::Discrete] {

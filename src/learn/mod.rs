@@ -413,15 +413,23 @@ impl<T: Task> Learner<T> {
         let mut x_next = vec![0.0; system.state_dim()];
         let mut decider = Decider::new(&self.task, &self.plan, &self.theta);
         let mut u = vec![0.0; system.input_bounds().dim()];
+        let noisy = !self.noise.process_is_zero();
         for s in partial.done..end {
             let prepared = &self.states.prepared[s];
-            let process =
-                (!self.noise.process_is_zero()).then_some((&self.noise, &mut self.noise_rng));
+            let process = noisy.then_some((&self.noise, &mut self.noise_rng));
             let decision = decider.decide_into(prepared, process, &mut self.rng, &mut u);
-            system.step_prepared(prepared, &u, &mut x_next);
-            self.noise.perturb_process(&mut self.noise_rng, &mut x_next);
-            self.samples += decision.samples + 1;
-            partial.targets[s] = self.states.rewards[s] + gamma * decider.value().value(&x_next);
+            self.samples += decision.samples;
+            // Line 9's transition x_s' = D(x_s, u): on the noiseless model the
+            // policy has sampled it already, `q = Q(x_s, u) = theta^T F(x_s')`.
+            let v_next = if noisy {
+                system.step_prepared(prepared, &u, &mut x_next);
+                self.noise.perturb_process(&mut self.noise_rng, &mut x_next);
+                self.samples += 1;
+                decider.value().value(&x_next)
+            } else {
+                decision.q
+            };
+            partial.targets[s] = self.states.rewards[s] + gamma * v_next;
         }
         partial.done = end;
         if end < n_s {

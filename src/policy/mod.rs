@@ -461,7 +461,7 @@ impl AxisPoints {
 pub struct Decision {
     /// The input chosen, inside the box.
     pub u: Vec<f64>,
-    /// `Q(u)` at the chosen input.
+    /// `Q(u)` at the chosen input: a sample taken there, not an estimate.
     pub q: f64,
     /// How many times the policy sampled Q.
     pub samples: u64,
@@ -539,7 +539,7 @@ impl<S: QSamples> QSamples for Counted<'_, S> {
 /// ([`DecisionPlan::decide_into`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Sampled {
-    /// `Q(u)` at the chosen input.
+    /// `Q(u)` at the chosen input: a sample taken there, not an estimate.
     pub q: f64,
     /// How many times the policy sampled Q.
     pub samples: u64,

@@ -130,9 +130,9 @@ impl CargoPrepared {
     }
 }
 
-/// Inputs per piece of the last grid axis in
-/// [`CargoSystem::grid_values`] (its per-value terms live on the stack).
-const GRID_PIECE: usize = 32;
+/// Inputs per piece of the (y, z) plane in [`CargoSystem::grid_values`]
+/// (their terms live on the stack).
+const GRID_PIECE: usize = 256;
 
 impl CargoSystem {
     /// A model from validated constants.
@@ -159,11 +159,42 @@ impl CargoSystem {
         dx[SWING_RATE].copy_from_slice(&eta_dd);
     }
 
+    /// [`Self::grid_values`] for the model's swing rule.
+    #[inline(always)]
+    fn grid_values_any(
+        &self,
+        p: &CargoPrepared,
+        w: &[f64; STATE_DIM],
+        axes: [&[f64]; 3],
+        out: &mut [f64],
+    ) {
+        match self.params.swing_step {
+            SwingStep::SemiImplicit => self.grid_values::<true>(p, w, axes, out),
+            SwingStep::PrintedEq16 => self.grid_values::<false>(p, w, axes, out),
+        }
+    }
+
+    /// [`Self::grid_values_any`] compiled for AVX2: four inputs per
+    /// instruction where the baseline x86-64 takes two. The operations, and
+    /// so the values, are the same (no fused multiply-add).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn grid_values_avx2(
+        &self,
+        p: &CargoPrepared,
+        w: &[f64; STATE_DIM],
+        axes: [&[f64]; 3],
+        out: &mut [f64],
+    ) {
+        self.grid_values_any(p, w, axes, out);
+    }
+
     /// [`ControlAffine::diagonal_value_on_grid`] for one swing rule. The
     /// position and velocity of axis `a` depend on `u_a` alone, so they and
     /// their terms of V are computed once per axis value; the swing's per
     /// input. Every operation is [`ControlAffine::step_prepared`]'s and
     /// [`crate::value::BoundValue::value`]'s, in their order.
+    #[inline(always)]
     fn grid_values<const SEMI_IMPLICIT: bool>(
         &self,
         p: &CargoPrepared,
@@ -182,50 +213,59 @@ impl CargoSystem {
         };
         let (psi, phi) = (SWING.start, SWING.start + 1);
         let (psi_d, phi_d) = (SWING_RATE.start, SWING_RATE.start + 1);
-        for (piece_index, piece) in uz.chunks(GRID_PIECE).enumerate() {
-            // Per z value: its two terms and its part of eta_dd.
-            let mut z = [[0.0; 4]; GRID_PIECE];
-            for (t, &u) in z.iter_mut().zip(piece) {
-                let (position, velocity) = axis_terms(2, u);
-                *t = [position, velocity, p.b[0][2] * u, p.b[1][2] * u];
-            }
-            let z = &z[..piece.len()];
-            for (i, &u0) in ux.iter().enumerate() {
-                let (t0, t3) = axis_terms(0, u0);
-                for (j, &u1) in uy.iter().enumerate() {
-                    let (t1, t4) = axis_terms(1, u1);
-                    let t01 = t0 + t1;
-                    let b01 = [
-                        p.b[0][0] * u0 + p.b[0][1] * u1,
-                        p.b[1][0] * u0 + p.b[1][1] * u1,
-                    ];
-                    let row = (i * uy.len() + j) * uz.len() + piece_index * GRID_PIECE;
-                    for (o, t) in out[row..row + piece.len()].iter_mut().zip(z) {
-                        let eta_dd = [
-                            p.eta_dd_free[0] + (b01[0] + t[2]),
-                            p.eta_dd_free[1] + (b01[1] + t[3]),
-                        ];
-                        let rate = [x[psi_d] + dt * eta_dd[0], x[phi_d] + dt * eta_dd[1]];
-                        let swing = if SEMI_IMPLICIT {
-                            [x[psi] + dt * rate[0], x[phi] + dt * rate[1]]
-                        } else {
-                            [
-                                x[psi] + dt * x[psi_d] + 0.5 * dt * dt * eta_dd[0],
-                                x[phi] + dt * x[phi_d] + 0.5 * dt * dt * eta_dd[1],
-                            ]
-                        };
-                        *o = t01
-                            + t[0]
-                            + t3
-                            + t4
-                            + t[1]
-                            + w[psi] * swing[0] * swing[0]
-                            + w[phi] * swing[1] * swing[1]
-                            + w[psi_d] * rate[0] * rate[0]
-                            + w[phi_d] * rate[1] * rate[1];
-                    }
+        // The (y, z) inputs in order, z fastest, a piece at a time.
+        let n_yz = uy.len() * uz.len();
+        let (mut j, mut k) = (0, 0);
+        let mut start = 0;
+        while start < n_yz {
+            let n = (n_yz - start).min(GRID_PIECE);
+            // Per (y, z) input of the piece, what does not depend on x: the
+            // y and z terms of V and parts of eta_dd, as columns (so that
+            // consecutive inputs load side by side).
+            let mut yz = [[0.0; GRID_PIECE]; 8];
+            for e in 0..n {
+                let (u1, u2) = (uy[j], uz[k]);
+                (yz[0][e], yz[1][e]) = axis_terms(1, u1);
+                (yz[2][e], yz[3][e]) = axis_terms(2, u2);
+                (yz[4][e], yz[5][e]) = (p.b[0][1] * u1, p.b[1][1] * u1);
+                (yz[6][e], yz[7][e]) = (p.b[0][2] * u2, p.b[1][2] * u2);
+                k += 1;
+                if k == uz.len() {
+                    (j, k) = (j + 1, 0);
                 }
             }
+            let [t1, t4, t2, t5, psi_y, phi_y, psi_z, phi_z] = &yz;
+            for (i, &u0) in ux.iter().enumerate() {
+                let (t0, t3) = axis_terms(0, u0);
+                let (psi_x, phi_x) = (p.b[0][0] * u0, p.b[1][0] * u0);
+                let row = i * n_yz + start;
+                for (e, o) in out[row..row + n].iter_mut().enumerate() {
+                    let eta_dd = [
+                        p.eta_dd_free[0] + ((psi_x + psi_y[e]) + psi_z[e]),
+                        p.eta_dd_free[1] + ((phi_x + phi_y[e]) + phi_z[e]),
+                    ];
+                    let rate = [x[psi_d] + dt * eta_dd[0], x[phi_d] + dt * eta_dd[1]];
+                    let swing = if SEMI_IMPLICIT {
+                        [x[psi] + dt * rate[0], x[phi] + dt * rate[1]]
+                    } else {
+                        [
+                            x[psi] + dt * x[psi_d] + 0.5 * dt * dt * eta_dd[0],
+                            x[phi] + dt * x[phi_d] + 0.5 * dt * dt * eta_dd[1],
+                        ]
+                    };
+                    *o = t0
+                        + t1[e]
+                        + t2[e]
+                        + t3
+                        + t4[e]
+                        + t5[e]
+                        + w[psi] * swing[0] * swing[0]
+                        + w[phi] * swing[1] * swing[1]
+                        + w[psi_d] * rate[0] * rate[0]
+                        + w[phi_d] * rate[1] * rate[1];
+                }
+            }
+            start += n;
         }
     }
 
@@ -303,10 +343,14 @@ impl ControlAffine for CargoSystem {
             return false;
         };
         debug_assert_eq!(out.len(), ux.len() * uy.len() * uz.len());
-        match self.params.swing_step {
-            SwingStep::SemiImplicit => self.grid_values::<true>(prepared, w, [ux, uy, uz], out),
-            SwingStep::PrintedEq16 => self.grid_values::<false>(prepared, w, [ux, uy, uz], out),
+        let axes = [ux, uy, uz];
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: this CPU has AVX2, checked just above.
+            unsafe { self.grid_values_avx2(prepared, w, axes, out) };
+            return true;
         }
+        self.grid_values_any(prepared, w, axes, out);
         true
     }
 
