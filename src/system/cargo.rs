@@ -225,10 +225,15 @@ impl CargoSystem {
             let mut yz = [[0.0; GRID_PIECE]; 8];
             for e in 0..n {
                 let (u1, u2) = (uy[j], uz[k]);
-                (yz[0][e], yz[1][e]) = axis_terms(1, u1);
-                (yz[2][e], yz[3][e]) = axis_terms(2, u2);
-                (yz[4][e], yz[5][e]) = (p.b[0][1] * u1, p.b[1][1] * u1);
-                (yz[6][e], yz[7][e]) = (p.b[0][2] * u2, p.b[1][2] * u2);
+                let ((t1, t4), (t2, t5)) = (axis_terms(1, u1), axis_terms(2, u2));
+                let (b1, b2) = (
+                    [p.b[0][1] * u1, p.b[1][1] * u1],
+                    [p.b[0][2] * u2, p.b[1][2] * u2],
+                );
+                let entry = [t1, t4, t2, t5, b1[0], b1[1], b2[0], b2[1]];
+                for (column, value) in yz.iter_mut().zip(entry) {
+                    column[e] = value;
+                }
                 k += 1;
                 if k == uz.len() {
                     (j, k) = (j + 1, 0);
