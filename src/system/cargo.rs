@@ -174,12 +174,12 @@ impl CargoSystem {
         }
     }
 
-    /// [`Self::grid_values_any`] compiled for AVX2: four inputs per
-    /// instruction where the baseline x86-64 takes two. The operations, and
-    /// so the values, are the same (no fused multiply-add).
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    fn grid_values_avx2(
+    /// [`Self::grid_values_any`] in wasm's 128-bit SIMD: two inputs per
+    /// instruction, as x86-64's baseline SSE2 takes them natively. The
+    /// operations, and so the values, are the same.
+    #[cfg(target_arch = "wasm32")]
+    #[target_feature(enable = "simd128")]
+    fn grid_values_simd128(
         &self,
         p: &CargoPrepared,
         w: &[f64; STATE_DIM],
@@ -349,12 +349,10 @@ impl ControlAffine for CargoSystem {
         };
         debug_assert_eq!(out.len(), ux.len() * uy.len() * uz.len());
         let axes = [ux, uy, uz];
-        #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx2") {
-            // SAFETY: this CPU has AVX2, checked just above.
-            unsafe { self.grid_values_avx2(prepared, w, axes, out) };
-            return true;
-        }
+        // (Safe on wasm: an engine without SIMD refuses the whole module.)
+        #[cfg(target_arch = "wasm32")]
+        self.grid_values_simd128(prepared, w, axes, out);
+        #[cfg(not(target_arch = "wasm32"))]
         self.grid_values_any(prepared, w, axes, out);
         true
     }
