@@ -200,7 +200,9 @@ pub struct LearnOutcome {
     pub curve: Vec<f64>,
     /// The fit residual per iteration.
     pub residuals: Vec<f64>,
-    /// Samples of the generative model taken.
+    /// Samples of the generative model taken: the decisions' (line 9's
+    /// transition is a decision's last sample, Q at its choice), and on the
+    /// noisy model one more per transition.
     pub samples: u64,
 }
 
