@@ -8,13 +8,18 @@ use cafvi_lab::policy::{PolicyKind, PolicyParams};
 use cafvi_lab::system::cargo::{CargoParams, CargoSystem, SwingStep, STATE_DIM};
 use cafvi_lab::system::ControlAffine;
 use cafvi_lab::task::{Decider, Task};
+use cafvi_lab::value::{Feature, QuadraticBasis};
 use proptest::prelude::*;
 use rand::rngs::StdRng;
 use rand::SeedableRng;
 
-/// `sum_k w_k x_k^2`, summed in order as `BoundValue::value` sums it.
-fn diagonal_value(w: &[f64], x: &[f64]) -> f64 {
-    w.iter().zip(x).map(|(w, v)| w * v * v).sum()
+/// A basis of one feature per state component, `F_k = x_k^2`, so that
+/// `theta` is the diagonal weights themselves.
+fn per_component_basis() -> QuadraticBasis {
+    let features = (0..STATE_DIM)
+        .map(|k| Feature::block(&format!("x{k}^2"), k..k + 1))
+        .collect();
+    QuadraticBasis::new(features, STATE_DIM)
 }
 
 fn state() -> impl Strategy<Value = Vec<f64>> {
@@ -55,16 +60,19 @@ proptest! {
         })
         .unwrap();
         let prepared = system.prepare(&x);
+        let basis = per_component_basis();
+        let value = basis.bind(&w);
+        let weights = value.diagonal_weights().expect("a diagonal V");
         let (ux, uy, uz) = (&axes.0, &axes.1, &axes.2);
         let mut out = vec![f64::NAN; ux.len() * uy.len() * uz.len()];
-        prop_assert!(system.diagonal_value_on_grid(&prepared, &w, &[ux, uy, uz], &mut out));
+        prop_assert!(system.diagonal_value_on_grid(&prepared, weights, &[ux, uy, uz], &mut out));
         let mut x_next = [0.0; STATE_DIM];
         let mut flat = 0;
         for &a in ux {
             for &b in uy {
                 for &c in uz {
                     system.step_prepared(&prepared, &[a, b, c], &mut x_next);
-                    let one = diagonal_value(&w, &x_next);
+                    let one = value.value(&x_next);
                     prop_assert_eq!(out[flat].to_bits(), one.to_bits(), "u = {:?}", [a, b, c]);
                     flat += 1;
                 }
@@ -79,7 +87,8 @@ fn the_cargo_grid_refuses_what_it_cannot_answer() {
     let prepared = system.prepare(&[0.1; STATE_DIM]);
     let axis = [0.0, 1.0];
     let mut out = [7.0; 4];
-    // Weights over fewer components than the state, and a 2-D grid.
+    // Weights over fewer components than the state, a 2-D grid, and an
+    // `out` that is not the grid's length.
     assert!(!system.diagonal_value_on_grid(
         &prepared,
         &[1.0; 4],
@@ -90,6 +99,12 @@ fn the_cargo_grid_refuses_what_it_cannot_answer() {
         &prepared,
         &[1.0; STATE_DIM],
         &[&axis, &axis],
+        &mut out
+    ));
+    assert!(!system.diagonal_value_on_grid(
+        &prepared,
+        &[1.0; STATE_DIM],
+        &[&axis, &axis, &axis],
         &mut out
     ));
     assert_eq!(out, [7.0; 4], "nothing written");

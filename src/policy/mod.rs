@@ -509,7 +509,7 @@ pub fn grid_one_at_a_time(q: &mut (impl QSamples + ?Sized), axes: &[&[f64]], out
 }
 
 /// A closure `u -> Q(x, u)` sampled one input at a time.
-pub struct OneAtATime<F>(pub F);
+struct OneAtATime<F>(F);
 
 impl<F: FnMut(&[f64]) -> f64> QSamples for OneAtATime<F> {
     fn q(&mut self, u: &[f64]) -> f64 {

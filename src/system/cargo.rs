@@ -130,6 +130,27 @@ impl CargoPrepared {
     }
 }
 
+/// One axis's position and velocity after a step of `dt` under the constant
+/// acceleration `u`: `p' = p + dt v + dt^2/2 u`, `v' = v + dt u` (exact).
+#[inline(always)]
+fn translated(dt: f64, p: f64, v: f64, u: f64) -> (f64, f64) {
+    (p + dt * v + 0.5 * dt * dt * u, v + dt * u)
+}
+
+/// One load angle and its rate after a step of `dt` under the angular
+/// acceleration `eta_dd`, `(eta', eta_d')`: semi-implicit Euler, or eq.
+/// (16)'s printed rule ([`SwingStep`]).
+#[inline(always)]
+fn swung<const SEMI_IMPLICIT: bool>(dt: f64, eta: f64, eta_d: f64, eta_dd: f64) -> (f64, f64) {
+    let eta_d_next = eta_d + dt * eta_dd;
+    let eta_next = if SEMI_IMPLICIT {
+        eta + dt * eta_d_next
+    } else {
+        eta + dt * eta_d + 0.5 * dt * dt * eta_dd
+    };
+    (eta_next, eta_d_next)
+}
+
 /// Inputs per piece of the (y, z) plane in [`CargoSystem::grid_values`]
 /// (their terms live on the stack).
 const GRID_PIECE: usize = 256;
@@ -207,8 +228,7 @@ impl CargoSystem {
         // Axis a's terms `w_p p'^2` and `w_v v'^2` under `u_a`.
         let axis_terms = |a: usize, u: f64| {
             let (p_a, v_a) = (POSITION.start + a, VELOCITY.start + a);
-            let position = x[p_a] + dt * x[v_a] + 0.5 * dt * dt * u;
-            let velocity = x[v_a] + dt * u;
+            let (position, velocity) = translated(dt, x[p_a], x[v_a], u);
             (w[p_a] * position * position, w[v_a] * velocity * velocity)
         };
         let (psi, phi) = (SWING.start, SWING.start + 1);
@@ -249,25 +269,20 @@ impl CargoSystem {
                         p.eta_dd_free[0] + ((psi_x + psi_y[e]) + psi_z[e]),
                         p.eta_dd_free[1] + ((phi_x + phi_y[e]) + phi_z[e]),
                     ];
-                    let rate = [x[psi_d] + dt * eta_dd[0], x[phi_d] + dt * eta_dd[1]];
-                    let swing = if SEMI_IMPLICIT {
-                        [x[psi] + dt * rate[0], x[phi] + dt * rate[1]]
-                    } else {
-                        [
-                            x[psi] + dt * x[psi_d] + 0.5 * dt * dt * eta_dd[0],
-                            x[phi] + dt * x[phi_d] + 0.5 * dt * dt * eta_dd[1],
-                        ]
-                    };
+                    let (psi_next, psi_d_next) =
+                        swung::<SEMI_IMPLICIT>(dt, x[psi], x[psi_d], eta_dd[0]);
+                    let (phi_next, phi_d_next) =
+                        swung::<SEMI_IMPLICIT>(dt, x[phi], x[phi_d], eta_dd[1]);
                     *o = t0
                         + t1[e]
                         + t2[e]
                         + t3
                         + t4[e]
                         + t5[e]
-                        + w[psi] * swing[0] * swing[0]
-                        + w[phi] * swing[1] * swing[1]
-                        + w[psi_d] * rate[0] * rate[0]
-                        + w[phi_d] * rate[1] * rate[1];
+                        + w[psi] * psi_next * psi_next
+                        + w[phi] * phi_next * phi_next
+                        + w[psi_d] * psi_d_next * psi_d_next
+                        + w[phi_d] * phi_d_next * phi_d_next;
                 }
             }
             start += n;
@@ -347,7 +362,9 @@ impl ControlAffine for CargoSystem {
         let (Ok(w), &[ux, uy, uz]) = (<&[f64; STATE_DIM]>::try_from(weights), axes) else {
             return false;
         };
-        debug_assert_eq!(out.len(), ux.len() * uy.len() * uz.len());
+        if out.len() != ux.len() * uy.len() * uz.len() {
+            return false;
+        }
         let axes = [ux, uy, uz];
         // (Safe on wasm: an engine without SIMD refuses the whole module.)
         #[cfg(target_arch = "wasm32")]
@@ -364,20 +381,16 @@ impl ControlAffine for CargoSystem {
         let u = [u[0], u[1], u[2]];
         // Built on the stack and written once: one bounds check, not ten.
         let mut next = [0.0; STATE_DIM];
-        for k in 0..3 {
-            // v' = v + dt u; p' = p + dt v + dt^2/2 u (exact for a constant u).
-            next[POSITION.start + k] =
-                x[POSITION.start + k] + dt * x[VELOCITY.start + k] + 0.5 * dt * dt * u[k];
-            next[VELOCITY.start + k] = x[VELOCITY.start + k] + dt * u[k];
+        for (k, &u_k) in u.iter().enumerate() {
+            let (p, v) = (POSITION.start + k, VELOCITY.start + k);
+            (next[p], next[v]) = translated(dt, x[p], x[v], u_k);
         }
         let eta_dd = prepared.swing_acceleration(&u);
-        for k in 0..2 {
-            let (eta, eta_d) = (x[SWING.start + k], x[SWING_RATE.start + k]);
-            let eta_d_next = eta_d + dt * eta_dd[k];
-            next[SWING_RATE.start + k] = eta_d_next;
-            next[SWING.start + k] = match self.params.swing_step {
-                SwingStep::SemiImplicit => eta + dt * eta_d_next,
-                SwingStep::PrintedEq16 => eta + dt * eta_d + 0.5 * dt * dt * eta_dd[k],
+        for (k, &eta_dd_k) in eta_dd.iter().enumerate() {
+            let (eta, eta_d) = (SWING.start + k, SWING_RATE.start + k);
+            (next[eta], next[eta_d]) = match self.params.swing_step {
+                SwingStep::SemiImplicit => swung::<true>(dt, x[eta], x[eta_d], eta_dd_k),
+                SwingStep::PrintedEq16 => swung::<false>(dt, x[eta], x[eta_d], eta_dd_k),
             };
         }
         x_next[..STATE_DIM].copy_from_slice(&next);

@@ -49,7 +49,8 @@ pub trait ControlAffine: Clone + Send + Sync {
     /// axes[1] x ...` (the last axis varying fastest), written to `out`:
     /// eq. (7)'s value of a diagonal `Lambda` over a grid of inputs from one
     /// prepared state, as Discrete and HOOT ask for it. Returns `false`,
-    /// writing nothing, where the model has no such fast path; where it
+    /// writing nothing, where the model has no such fast path (or `out` is
+    /// not the grid's length); where it
     /// returns `true`, each value equals the one from
     /// [`Self::step_prepared`]'s `x'`, bit for bit.
     fn diagonal_value_on_grid(
