@@ -405,3 +405,45 @@ mod regression {
         }
     }
 }
+
+/// Grids larger than one block of Q's samples (a last axis in pieces, a
+/// leading axis stepped) still give brute force's first best point.
+#[test]
+fn discrete_on_grids_beyond_one_block_is_brute_force() {
+    for (dim, points) in [(1usize, 10_000usize), (2, 100), (3, 20)] {
+        let q = cafvi_lab::experiment::fig4::RankOneQuadratic::random(
+            dim,
+            &mut StdRng::seed_from_u64(dim as u64),
+        );
+        let bounds = InputBox::symmetric(dim, 3.0).unwrap();
+        let params = PolicyParams {
+            discrete_points: points,
+            ..PolicyParams::default()
+        };
+        let policy = Policy {
+            kind: PolicyKind::Discrete,
+            params,
+        };
+        let mut rng = StdRng::seed_from_u64(0);
+        let d = policy.decide(&mut |u| q.value(u), &bounds, &mut rng);
+        let at = |idx: usize| {
+            if idx + 1 == points {
+                3.0
+            } else {
+                -3.0 + 6.0 * idx as f64 / (points - 1) as f64
+            }
+        };
+        let (mut best_u, mut best_q) = (vec![], f64::NEG_INFINITY);
+        for k in 0..points.pow(dim as u32) {
+            let u: Vec<f64> = (0..dim)
+                .map(|i| at((k / points.pow((dim - 1 - i) as u32)) % points))
+                .collect();
+            let value = q.value(&u);
+            if value > best_q {
+                (best_u, best_q) = (u, value);
+            }
+        }
+        assert_eq!((d.u, d.q), (best_u, best_q), "d = {dim}, {points} points");
+        assert_eq!(d.samples, points.pow(dim as u32) as u64);
+    }
+}

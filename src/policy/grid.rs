@@ -19,22 +19,17 @@ fn best_on_grid(
     points: usize,
 ) -> (Vec<f64>, f64) {
     let d = lower.len();
-    let axes: Vec<Vec<f64>> = (0..d)
-        .map(|i| {
-            (0..points)
-                .map(|k| {
-                    if k + 1 == points {
-                        upper[i]
-                    } else {
-                        lower[i] + (upper[i] - lower[i]) * k as f64 / (points - 1) as f64
-                    }
-                })
-                .collect()
-        })
-        .collect();
+    let value_at = |i: usize, k: usize| {
+        if k + 1 == points {
+            upper[i]
+        } else {
+            lower[i] + (upper[i] - lower[i]) * k as f64 / (points - 1) as f64
+        }
+    };
     // The trailing axes `lead..` make one block of at most BLOCK inputs (a
     // last axis longer than that is cut in pieces); the leading axes step
-    // through their values one by one, in order.
+    // through their values one by one, in order. Only the block's values
+    // are kept, so memory stays within d BLOCK values however fine the grid.
     let mut lead = d - 1;
     while lead > 0
         && points
@@ -44,17 +39,26 @@ fn best_on_grid(
         lead -= 1;
     }
     let piece = points.min(BLOCK);
+    let middle: Vec<Vec<f64>> = (lead..d - 1)
+        .map(|i| (0..points).map(|k| value_at(i, k)).collect())
+        .collect();
     let mut index = vec![0usize; lead];
+    let mut leading: Vec<f64> = (0..lead).map(|i| value_at(i, 0)).collect();
+    let mut last = Vec::with_capacity(piece);
     let mut values = vec![0.0; points.pow((d - lead - 1) as u32) * piece];
-    let mut best = (axes.iter().map(|a| a[0]).collect::<Vec<f64>>(), f64::NAN);
+    let mut best = (
+        (0..d).map(|i| value_at(i, 0)).collect::<Vec<f64>>(),
+        f64::NAN,
+    );
     loop {
         for start in (0..points).step_by(piece) {
-            let block: Vec<&[f64]> = (0..d)
-                .map(|i| match i {
-                    i if i < lead => &axes[i][index[i]..=index[i]],
-                    i if i + 1 < d => &axes[i][..],
-                    _ => &axes[i][start..(start + piece).min(points)],
-                })
+            last.clear();
+            last.extend((start..(start + piece).min(points)).map(|k| value_at(d - 1, k)));
+            let block: Vec<&[f64]> = leading
+                .iter()
+                .map(std::slice::from_ref)
+                .chain(middle.iter().map(Vec::as_slice))
+                .chain([&last[..]])
                 .collect();
             let n = block.iter().map(|a| a.len()).product();
             q.q_grid(&block, &mut values[..n]);
@@ -76,9 +80,11 @@ fn best_on_grid(
             axis -= 1;
             index[axis] += 1;
             if index[axis] < points {
+                leading[axis] = value_at(axis, index[axis]);
                 break;
             }
             index[axis] = 0;
+            leading[axis] = value_at(axis, 0);
         }
     }
 }
