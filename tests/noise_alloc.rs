@@ -1,7 +1,9 @@
 //! The inner loop is allocation-free: once a [`Decider`] is made, a decision
 //! allocates nothing, on the paper's deterministic eq. (12) and on the
 //! stochastic model (process noise on every sample of Q, the least-squares
-//! axis maximum over k = 7 samples) alike, counted by a global allocator.
+//! axis maximum over k = 7 samples) alike, counted by a global allocator
+//! per thread (the test harness's own thread may allocate meanwhile, for
+//! instance when it first waits on its channel).
 
 use cafvi_lab::experiment::cargo::CargoExperimentParams;
 use cafvi_lab::policy::PolicyKind;
@@ -12,15 +14,25 @@ use cafvi_lab::task::{Decider, Task};
 use rand::rngs::StdRng;
 use rand::SeedableRng;
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
 struct Counting;
 
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    /// This thread's allocations so far (const-initialised: reading it
+    /// allocates nothing).
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+/// The allocations this thread has made so far.
+fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        // A thread being torn down has no counter left; it is not counted.
+        let _ = ALLOCATIONS.try_with(|n| n.set(n.get() + 1));
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
@@ -42,6 +54,10 @@ fn a_decision_allocates_nothing_exact_or_noisy() {
     x[6] = 0.1;
     let prepared = task.system().prepare(&x);
     let noise = NoiseModel::uniform(STATE_DIM, 1e-3, 0.0);
+    // The counter counts: one boxed value is one allocation.
+    let probe = allocations();
+    drop(std::hint::black_box(Box::new(1u64)));
+    assert_eq!(allocations() - probe, 1, "the allocator counts this thread");
     for kind in PolicyKind::AXIAL {
         let count = |noisy: bool| {
             let mut policy = p.policy(kind);
@@ -53,14 +69,14 @@ fn a_decision_allocates_nothing_exact_or_noisy() {
             let plan = policy.plan(task.system().input_bounds());
             let mut decider = Decider::new(&task, &plan, &theta);
             let mut u = [0.0; 3];
-            let before = ALLOCATIONS.load(Ordering::Relaxed);
+            let before = allocations();
             let decision = decider.decide_into(
                 &prepared,
                 noisy.then_some((&noise, &mut noise_rng)),
                 &mut rng,
                 &mut u,
             );
-            let after = ALLOCATIONS.load(Ordering::Relaxed);
+            let after = allocations();
             (after - before, decision.samples)
         };
         let (plain, plain_samples) = count(false);
