@@ -265,16 +265,34 @@ impl BoundValue<'_> {
     /// `V(x)`.
     #[inline]
     pub fn value(&self, x: &[f64]) -> f64 {
-        let n = self.dense_len;
-        if n == 0 {
-            return self.basis.value(self.theta, x);
+        if self.dense_len > 0 && self.basis.general.is_empty() {
+            self.dense_value(x)
+        } else {
+            self.mixed_value(x)
         }
-        let diagonal: f64 = self.weights[..n]
+    }
+
+    /// The terms `w_k x_k^2` of the leading components.
+    #[inline(always)]
+    fn dense_value(&self, x: &[f64]) -> f64 {
+        let n = self.dense_len;
+        self.weights[..n]
             .iter()
             .zip(&x[..n])
             .map(|(w, v)| w * v * v)
-            .sum();
-        diagonal + self.basis.general_value(self.theta, x)
+            .sum()
+    }
+
+    /// [`Self::value`] with general features or without the dense layout.
+    /// Out of line, so that the dense path is small enough to be inlined
+    /// into a decision's sample loop: in wasm, where a call costs more,
+    /// the whole function was not.
+    #[inline(never)]
+    fn mixed_value(&self, x: &[f64]) -> f64 {
+        if self.dense_len == 0 {
+            return self.basis.value(self.theta, x);
+        }
+        self.dense_value(x) + self.basis.general_value(self.theta, x)
     }
 }
 

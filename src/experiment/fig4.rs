@@ -39,6 +39,7 @@ impl RankOneQuadratic {
     }
 
     /// `Q(u)`.
+    #[inline]
     pub fn value(&self, u: &[f64]) -> f64 {
         let mut total = 0.0;
         let mut wu = 0.0;

@@ -491,19 +491,29 @@ pub fn grid_one_at_a_time(q: &mut (impl QSamples + ?Sized), axes: &[&[f64]], out
     if out.is_empty() {
         return;
     }
-    let mut index = vec![0usize; axes.len()];
+    let Some((&last_axis, leading_axes)) = axes.split_last() else {
+        // No axes: the one input of zero components.
+        out.fill_with(|| q.q(&[]));
+        return;
+    };
+    let last = leading_axes.len();
+    let mut index = vec![0usize; last];
     let mut u: Vec<f64> = axes.iter().map(|a| a[0]).collect();
-    for o in out.iter_mut() {
-        *o = q.q(&u);
-        // Odometer step: the last axis varies fastest.
-        for axis in (0..axes.len()).rev() {
+    for row in out.chunks_mut(last_axis.len()) {
+        // The last axis varies fastest, in the inner loop.
+        for (o, &v) in row.iter_mut().zip(last_axis) {
+            u[last] = v;
+            *o = q.q(&u);
+        }
+        // Odometer step over the leading axes.
+        for axis in (0..last).rev() {
             index[axis] += 1;
-            if index[axis] < axes[axis].len() {
-                u[axis] = axes[axis][index[axis]];
+            if index[axis] < leading_axes[axis].len() {
+                u[axis] = leading_axes[axis][index[axis]];
                 break;
             }
             index[axis] = 0;
-            u[axis] = axes[axis][0];
+            u[axis] = leading_axes[axis][0];
         }
     }
 }
@@ -702,7 +712,39 @@ impl DecisionPlan {
 
 #[cfg(test)]
 mod tests {
-    use super::shown;
+    use super::{grid_one_at_a_time, shown, OneAtATime};
+    use proptest::prelude::*;
+
+    proptest! {
+        #[test]
+        fn a_grid_one_at_a_time_visits_the_product_last_axis_fastest(
+            axes in prop::collection::vec(prop::collection::vec(-9i32..9, 1..5), 0..4),
+        ) {
+            let axes: Vec<Vec<f64>> = axes
+                .iter()
+                .map(|a| a.iter().map(|&v| f64::from(v)).collect())
+                .collect();
+            // The product in odometer order, built independently.
+            let mut expected: Vec<Vec<f64>> = vec![vec![]];
+            for axis in &axes {
+                expected = expected
+                    .iter()
+                    .flat_map(|u| axis.iter().map(move |&v| [&u[..], &[v]].concat()))
+                    .collect();
+            }
+            let mut visited = Vec::new();
+            let mut q = OneAtATime(|u: &[f64]| {
+                visited.push(u.to_vec());
+                visited.len() as f64
+            });
+            let borrowed: Vec<&[f64]> = axes.iter().map(Vec::as_slice).collect();
+            let mut out = vec![0.0; expected.len()];
+            grid_one_at_a_time(&mut q, &borrowed, &mut out);
+            let indices: Vec<f64> = (1..=expected.len()).map(|k| k as f64).collect();
+            prop_assert_eq!(out, indices);
+            prop_assert_eq!(visited, expected);
+        }
+    }
 
     #[test]
     fn refused_numbers_are_shown_short() {
