@@ -281,9 +281,9 @@ function main() {
     p(`${run.frame_logic.line}.`);
     p(`Goal (issue 7): p99 <= ${goal} ms, that is at most 1 % of the frames over it: ${over} of ${frames} (${((100 * over) / frames).toFixed(1)} %), ${verdict(over <= 0.01 * frames)}.`);
     p();
-    p("Many of the frames over the goal run some of the lab's code for the first time: V8 compiles wasm");
-    p("lazily in its baseline tier (Liftoff) and optimises a function only once it is hot. To measure the");
-    p("lab with all of its code optimised from the start:");
+    p("V8 runs wasm first in its baseline tier (Liftoff) and optimises (tiers up) each function once it is");
+    p("hot, in the background, while the page runs. The same test with all of the lab's wasm compiled");
+    p("optimised at start-up, so that nothing tiers up while the lab runs:");
     p('`CAFVI_JS_FLAGS="--no-wasm-dynamic-tiering --no-wasm-lazy-compilation" node tests/browser/run.mjs dist`.');
     if (run.frame_logic_optimised) {
       const o = run.frame_logic_optimised;
