@@ -95,12 +95,12 @@ pub fn learning_curve_ui(
     )
     .show(ui, |plot| {
         let points = |ys: &[f64]| -> Vec<[f64; 2]> {
-            let all = ys
+            let all: Vec<[f64; 2]> = ys
                 .iter()
                 .enumerate()
                 .filter_map(|(i, &y)| Some([(i + 1) as f64, scaled(y, log)?]))
                 .collect();
-            decimate::for_width(all, width)
+            decimate::for_width(&all, width)
         };
         plot.line(
             Line::new("mean v_s", PlotPoints::from(points(curve)))
@@ -145,7 +145,7 @@ pub fn theta_plot_ui(
             let label = format!("θ · {name}");
             let ys = history.iter().enumerate().map(|(i, t)| (i, t[k]));
             for (non_negative, points) in sign_pieces(ys, log) {
-                let points = decimate::for_width(points, width);
+                let points = decimate::for_width(&points, width);
                 let mut line = Line::new(label.clone(), PlotPoints::from(points))
                     .color(colour)
                     .width(2.0);

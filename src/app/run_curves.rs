@@ -30,6 +30,8 @@ struct Thinned {
     from_len: usize,
     /// The most points kept.
     max_points: usize,
+    /// The thinning, brought up to date as the run's rows come in.
+    growing: decimate::Growing,
     points: Vec<PlotPoint>,
 }
 
@@ -74,15 +76,17 @@ impl RunCurves {
 
     /// The [`SERIES`] thinned for a plot `width_px` wide
     /// ([`decimate::for_width`]); a series is thinned again only when it
-    /// grew or the width changed.
+    /// grew (and then only its end, [`decimate::Growing`]) or the width
+    /// changed.
     pub fn thinned(&mut self, width_px: f32) -> [&[PlotPoint]; SERIES] {
         let max_points = decimate::max_points(width_px);
         for (all, thinned) in self.series.iter().zip(&mut self.thinned) {
             if thinned.from_len != all.len() || thinned.max_points != max_points {
-                thinned.points = decimate::min_max(all.clone(), max_points)
-                    .into_iter()
-                    .map(PlotPoint::from)
-                    .collect();
+                let kept = thinned.growing.update(all, max_points);
+                thinned.points.clear();
+                thinned
+                    .points
+                    .extend(kept.iter().copied().map(PlotPoint::from));
                 thinned.from_len = all.len();
                 thinned.max_points = max_points;
             }
