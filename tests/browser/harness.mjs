@@ -145,6 +145,14 @@ export function isolateMainThread() {
   } catch {
     return off("no taskset");
   }
+  /** Moves one thread to the other CPUs (one that ended meanwhile is skipped). */
+  const toRest = (tid) => {
+    try {
+      taskset("-p", "-c", rest, tid);
+    } catch {
+      // The thread ended meanwhile.
+    }
+  };
   const seen = new Map();
   const pin = () => {
     for (const pid of processTree(process.pid)) {
@@ -156,8 +164,16 @@ export function isolateMainThread() {
       }
       if (seen.get(pid) === threads) continue;
       try {
-        taskset("-a", "-p", "-c", rest, String(pid));
-        if (isRenderer(pid)) taskset("-p", "-c", "0", String(pid));
+        if (isRenderer(pid)) {
+          // Thread by thread: `taskset -a` would move the main thread off
+          // CPU 0 too, among all the other threads until the next call.
+          taskset("-p", "-c", "0", String(pid));
+          for (const tid of threads.split(" ")) {
+            if (tid !== String(pid)) toRest(tid);
+          }
+        } else {
+          taskset("-a", "-p", "-c", rest, String(pid));
+        }
         seen.set(pid, threads);
       } catch {
         // The process ended meanwhile.
