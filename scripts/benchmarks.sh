@@ -27,7 +27,7 @@ node tests/browser/bench.mjs dist
 node tests/browser/run.mjs dist
 cp target/browser/frame_logic.json target/bench/frame_logic.json
 # The frame budget again with all of the lab's wasm optimised from the start
-# (no V8 baseline tier): what is left when no code runs for its first time.
+# (no V8 baseline tier, nothing tiers up while the lab runs).
 CAFVI_JS_FLAGS="--no-wasm-dynamic-tiering --no-wasm-lazy-compilation" node tests/browser/run.mjs dist
 cp target/browser/frame_logic.json target/bench/frame_logic_optimised.json
 

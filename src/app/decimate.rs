@@ -50,8 +50,6 @@ pub struct Growing {
     /// The series' length and the most points kept, at the last update.
     len: usize,
     max_points: usize,
-    /// The bucket size then (`None`: kept whole).
-    size: Option<usize>,
     /// Whole buckets thinned so far, and the points they kept.
     whole: usize,
     whole_kept: usize,
@@ -59,15 +57,23 @@ pub struct Growing {
 }
 
 impl Growing {
+    /// Whether the last update was of a series `len` long, thinned to
+    /// `max_points`: then [`Self::update`] would change nothing.
+    pub fn is_current(&self, len: usize, max_points: usize) -> bool {
+        self.len == len && self.max_points == max_points.max(2)
+    }
+
     /// [`min_max`] of `series`, which must be the last update's series
     /// with points added at its end (a shorter one starts afresh).
     pub fn update(&mut self, series: &[[f64; 2]], max_points: usize) -> &[[f64; 2]] {
         let max_points = max_points.max(2);
         let size = bucket_size(series.len(), max_points);
-        if size != self.size || max_points != self.max_points || series.len() < self.len {
+        if max_points != self.max_points
+            || series.len() < self.len
+            || size != bucket_size(self.len, self.max_points)
+        {
             *self = Self {
                 max_points,
-                size,
                 ..Self::default()
             };
         }
@@ -134,6 +140,8 @@ mod tests {
             for len in lens {
                 prop_assert_eq!(growing.update(&points[..len], max_points), &min_max(&points[..len], max_points)[..]);
             }
+            prop_assert!(growing.is_current(points.len(), max_points));
+            prop_assert!(!growing.is_current(points.len(), max_points + 1));
             // Replaced by a shorter series, or thinned for another width: afresh.
             prop_assert_eq!(growing.update(&points[..1], max_points), &points[..1]);
             prop_assert_eq!(growing.update(&points, max_points + 1), &min_max(&points, max_points + 1)[..]);

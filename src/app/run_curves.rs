@@ -23,13 +23,9 @@ fn series_value(series: usize, row: &TrajectoryRow) -> Option<f64> {
     }
 }
 
-/// One series thinned for a plot, and what it was thinned from.
+/// One series thinned for a plot, as the plot takes it.
 #[derive(Default)]
 struct Thinned {
-    /// The series' length when thinned.
-    from_len: usize,
-    /// The most points kept.
-    max_points: usize,
     /// The thinning, brought up to date as the run's rows come in.
     growing: decimate::Growing,
     points: Vec<PlotPoint>,
@@ -81,14 +77,12 @@ impl RunCurves {
     pub fn thinned(&mut self, width_px: f32) -> [&[PlotPoint]; SERIES] {
         let max_points = decimate::max_points(width_px);
         for (all, thinned) in self.series.iter().zip(&mut self.thinned) {
-            if thinned.from_len != all.len() || thinned.max_points != max_points {
+            if !thinned.growing.is_current(all.len(), max_points) {
                 let kept = thinned.growing.update(all, max_points);
                 thinned.points.clear();
                 thinned
                     .points
                     .extend(kept.iter().copied().map(PlotPoint::from));
-                thinned.from_len = all.len();
-                thinned.max_points = max_points;
             }
         }
         std::array::from_fn(|k| self.thinned[k].points.as_slice())

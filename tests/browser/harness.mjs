@@ -5,9 +5,8 @@
 // WebGPU path on SwiftShader instead of the default WebGL2 fallback;
 // CAFVI_ISOLATE=0 keeps isolateMainThread from pinning anything;
 // CAFVI_JS_FLAGS passes V8 flags (Chromium's --js-flags), e.g.
-// "--no-wasm-dynamic-tiering --no-wasm-lazy-compilation" to run all of the
-// lab's wasm in V8's optimising tier from the start: many of the frame
-// test's frames over 4 ms run code for its first time, in V8's baseline tier.
+// "--no-wasm-dynamic-tiering --no-wasm-lazy-compilation" to compile all of
+// the lab's wasm in V8's optimising tier at start-up.
 
 import { execFileSync } from "node:child_process";
 import { createServer } from "node:http";
